@@ -1,0 +1,32 @@
+/* gnuplot as a child process: spawned with pipes (no shell, no temp files),
+ * kept running between plots, errors read back, absence survived. */
+#ifndef VBIX_GNUPLOT_H
+#define VBIX_GNUPLOT_H
+
+#include <stddef.h>
+
+#include "plot.h"
+#include "status.h"
+
+typedef struct gp_session gp_session;
+
+/* Starts gnuplot (found on PATH). Returns NULL with err set ("gnuplot not
+ * found: install it with apt-get install gnuplot-nox") when it is absent. */
+gp_session *gp_open(vbix_error *err);
+
+/* Stops gnuplot and frees the session (NULL is fine). */
+void gp_close(gp_session *g);
+
+/* 1 if the child is still alive. */
+int gp_alive(const gp_session *g);
+
+/* Draws spec with `set term dumb size w,h` and returns the text (malloc'ed,
+ * form feed stripped, lines separated by '\n') in *text. */
+int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **text, vbix_error *err);
+
+/* Writes spec to path; the terminal follows the extension: .png (pngcairo),
+ * .svg, .pdf (pdfcairo), .txt (dumb, w x h characters). w, h are pixels for
+ * png/svg, ignored for pdf. */
+int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w, int h, vbix_error *err);
+
+#endif

@@ -1,0 +1,1 @@
+/* STUB: the Lua API (issue 4). */

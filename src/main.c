@@ -1,0 +1,50 @@
+/* vbix: dispatch to the subcommands. */
+#include <locale.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+int main(int argc, char **argv)
+{
+	setlocale(LC_ALL, "");
+	setlocale(LC_NUMERIC, "C");
+
+	if (argc < 2) {
+		if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO))
+			return cmd_tui(0, argv + 1);
+		cli_usage(stderr);
+		fprintf(stderr, "vbix: no terminal: give a command (e.g. vbix run pakrashi --json)\n");
+		return VBIX_EXIT_USAGE;
+	}
+	const char *cmd = argv[1];
+	int sub_argc = argc - 2;
+	char **sub_argv = argv + 2;
+
+	if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+		cli_usage(stdout);
+		return VBIX_EXIT_OK;
+	}
+	if (!strcmp(cmd, "--version")) {
+		printf("vbix %s\n", VBIX_VERSION);
+		return VBIX_EXIT_OK;
+	}
+	static const struct {
+		const char *name;
+		int (*fn)(int, char **);
+	} commands[] = {
+		{"modes", cmd_modes}, {"tune", cmd_tune},   {"run", cmd_run},       {"sweep", cmd_sweep},
+		{"params", cmd_params}, {"plot", cmd_plot}, {"script", cmd_script}, {"tui", cmd_tui},
+	};
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		if (!strcmp(cmd, commands[i].name))
+			return commands[i].fn(sub_argc, sub_argv);
+	/* `#!/usr/bin/env vbix` scripts: vbix FILE.lua ARGS... */
+	size_t len = strlen(cmd);
+	if (len > 4 && !strcmp(cmd + len - 4, ".lua"))
+		return cmd_script(argc - 1, argv + 1);
+	fprintf(stderr, "vbix: unknown command '%s' (try vbix --help)\n", cmd);
+	return VBIX_EXIT_USAGE;
+}

@@ -1,0 +1,1 @@
+/* STUB: the Lua sandbox (presets, scenarios). */
