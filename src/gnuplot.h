@@ -29,4 +29,11 @@ int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **te
  * png/svg, ignored for pdf. */
 int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w, int h, vbix_error *err);
 
+/* Sets how long one plot may take before gnuplot is killed (ms; it is
+ * respawned on the next call). Default 5000. */
+void gp_set_timeout(gp_session *g, int ms);
+
+/* The gist of the last error or warning gnuplot printed, or "". */
+const char *gp_last_error(const gp_session *g);
+
 #endif
