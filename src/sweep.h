@@ -21,7 +21,7 @@ typedef struct {
 	double values[VBIX_SWEEP_MAX_AXES]; /* this row's value on each axis */
 	vbix_run_result result;
 	vbix_status status;  /* VBIX_OK, or why this point failed */
-	char msg[160];
+	char msg[320];
 } vbix_sweep_row;
 
 /* Parses "START:STOP:STEP" or "V1,V2,..." (units allowed, as --set) for key

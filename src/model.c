@@ -1,0 +1,242 @@
+/* Resolving a parameter set into a model: validation, modes, TMD design,
+ * kinematics and the time step. */
+#include "model_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "crack.h"
+#include "tmd.h"
+
+/* Steps per period of the highest frequency kept, and the fewest steps in a
+ * passage; chosen so that peaks change by < 0.1 % when dt is halved
+ * (tests/test_solver.c checks it). */
+#define STEPS_PER_PERIOD 12.0
+#define MIN_STEPS_PASSAGE 800.0
+
+static int sort_cracks(const vbix_params *p, modes_beam *b)
+{
+	b->ncracks = 0;
+	for (int k = 0; k < VBIX_MAX_CRACKS; k++) {
+		if (p->crack[k].depth <= 0)
+			continue;
+		int i = b->ncracks++;
+		double x = p->crack[k].x;
+		double th = vbix_crack_theta(p->crack_model, p->crack[k].depth, p->h, p->L);
+		while (i > 0 && b->crack_x[i - 1] > x) {
+			b->crack_x[i] = b->crack_x[i - 1];
+			b->crack_theta[i] = b->crack_theta[i - 1];
+			i--;
+		}
+		b->crack_x[i] = x;
+		b->crack_theta[i] = th;
+	}
+	return b->ncracks;
+}
+
+static int design_tmds(vbix_model *m, vbix_error *err)
+{
+	const vbix_params *p = &m->p;
+	const double intact_modal_mass = p->rho * p->A * p->L / 2;
+	const double omega_ref = p->tmd_tune_to == VBIX_TUNE_TO_DAMAGED ? m->mode[0].omega : m->mode[0].omega_intact;
+	const double nu = vbix_tmd_nu(p->tmd_rule, p->tmd_mu, p->zeta);
+	const double zeta = p->tmd_damping == VBIX_TMDDAMP_VALUE ? p->tmd_zeta_value
+								  : vbix_tmd_zeta(p->tmd_damping, p->tmd_mu);
+	m->ntmd = 0;
+	for (int i = 0; i < p->tmd_count; i++) {
+		double mass = p->tmd[i].mass;
+		if (isnan(mass))
+			mass = p->tmd_mu * intact_modal_mass / p->tmd_count;
+		if (!(mass > 0))
+			continue; /* tmd.mu = 0: no TMD */
+		vbix_tmd_info *t = &m->tmd[m->ntmd++];
+		t->x = p->tmd[i].x;
+		t->mass = mass;
+		t->mu = mass / intact_modal_mass;
+		if (isnan(p->tmd[i].k)) {
+			if (!isfinite(nu) || nu <= 0)
+				return vbix_fail(err, VBIX_EINPUT,
+						 "tmd.rule = %s gives no real tuning ratio for tmd.mu = %g, bridge.zeta = %g",
+						 vbix_tmd_rule_names[p->tmd_rule], p->tmd_mu, p->zeta);
+			t->nu = nu;
+			t->k = mass * pow(nu * omega_ref, 2);
+		} else {
+			t->k = p->tmd[i].k;
+			t->nu = sqrt(t->k / mass) / omega_ref;
+		}
+		double omega_z = sqrt(t->k / mass);
+		t->f_hz = omega_z / (2 * M_PI);
+		if (isnan(p->tmd[i].c)) {
+			t->zeta = zeta;
+			t->c = 2 * zeta * mass * omega_z;
+		} else {
+			t->c = p->tmd[i].c;
+			t->zeta = t->c / (2 * mass * omega_z);
+		}
+	}
+	return VBIX_OK;
+}
+
+static void resolve_auto(vbix_params *p)
+{
+	if (isnan(p->tmd[0].x))
+		p->tmd[0].x = p->L / 2;
+	for (int i = 1; i < VBIX_MAX_TMDS; i++)
+		if (isnan(p->tmd[i].x))
+			p->tmd[i].x = p->tmd[0].x;
+	if (isnan(p->x_obs))
+		p->x_obs = p->L / 2;
+}
+
+static int choose_dt(vbix_model *m, vbix_error *err)
+{
+	vbix_params *p = &m->p;
+	double f_lo, f_hi;
+	vehicle_frequencies(&m->veh, &f_lo, &f_hi);
+	double f_max = fmax(m->mode[m->n - 1].f_hz, f_hi);
+	double f_dom = fmax(m->mode[0].f_hz, f_hi);
+	for (int i = 0; i < m->ntmd; i++) {
+		f_max = fmax(f_max, m->tmd[i].f_hz);
+		f_dom = fmax(f_dom, m->tmd[i].f_hz);
+	}
+	double passage = m->kin.t_end - m->kin.t_entry;
+	if (isnan(p->dt)) {
+		m->dt = fmin(1.0 / (STEPS_PER_PERIOD * f_max), passage / MIN_STEPS_PASSAGE);
+	} else {
+		m->dt = p->dt;
+		/* fewer than 10 steps per period of the first mode, the vehicle or a
+		 * TMD: the response itself is not resolved */
+		if (m->dt > 0.1 / f_dom)
+			return vbix_fail(err, VBIX_EINPUT,
+					 "sim.dt = %g s: too large to be accurate; allowed up to %.3g s (10 steps per "
+					 "period of the %.3g Hz dominant frequency), or auto",
+					 m->dt, 0.1 / f_dom, f_dom);
+		if (m->dt > 1.0 / (STEPS_PER_PERIOD * f_max))
+			snprintf(m->warning, sizeof m->warning,
+				 "sim.dt = %g s under-resolves the highest frequency kept (%.4g Hz); auto would use %.3g s",
+				 m->dt, f_max, fmin(1.0 / (STEPS_PER_PERIOD * f_max), passage / MIN_STEPS_PASSAGE));
+	}
+	/* a whole number of steps in the passage, so its peaks end at the exit */
+	m->dt = m->kin.t_end / ceil(m->kin.t_end / m->dt * (1 - 1e-12));
+	double steps = m->kin.t_total / m->dt;
+	if (steps > 5e7)
+		return vbix_fail(err, VBIX_EINPUT, "sim.dt = %g s with %g s to simulate: %.3g steps, more than 5e7",
+				 m->dt, m->kin.t_total, steps);
+	p->dt = m->dt;
+	return VBIX_OK;
+}
+
+int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
+{
+	*out = NULL;
+	int rc = vbix_params_validate(params, err);
+	if (rc)
+		return rc;
+	vbix_model *m = calloc(1, sizeof *m);
+	if (!m)
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
+	m->p = *params;
+	resolve_auto(&m->p);
+	vbix_params *p = &m->p;
+
+	modes_beam beam = {.L = p->L, .EI = p->E * p->I, .m = p->rho * p->A};
+	sort_cracks(p, &beam);
+	rc = modes_compute(&beam, p->modes, &m->md, err);
+	if (rc)
+		goto fail;
+	m->n = p->modes;
+	const double c = sqrt(beam.EI / beam.m);
+	for (int j = 0; j < m->n; j++) {
+		vbix_mode_info *mi = &m->mode[j];
+		mi->n = j + 1;
+		mi->lambda = modes_lambda(m->md, j);
+		mi->omega = modes_omega(m->md, j);
+		mi->f_hz = mi->omega / (2 * M_PI);
+		mi->omega_intact = pow((j + 1) * M_PI / p->L, 2) * c;
+		mi->ratio = mi->omega / mi->omega_intact;
+		mi->K = modes_K(m->md, j);
+		mi->modal_mass = beam.m * mi->K;
+	}
+	rc = design_tmds(m, err);
+	if (rc)
+		goto fail;
+	vehicle_build(p, &m->veh);
+	rc = vehicle_kinematics(p->x0, p->v0, p->acc, p->L, isnan(p->t_free) ? -1.0 : p->t_free, &m->kin, err);
+	if (rc)
+		goto fail;
+	p->t_free = m->kin.t_free;
+	rc = choose_dt(m, err);
+	if (rc)
+		goto fail;
+	m->static_deflection = m->veh.weight * pow(p->L, 3) / (48 * p->E * p->I);
+	*out = m;
+	return VBIX_OK;
+fail:
+	vbix_model_free(m);
+	return rc;
+}
+
+void vbix_model_free(vbix_model *m)
+{
+	if (!m)
+		return;
+	modes_free(m->md);
+	free(m);
+}
+
+const vbix_params *vbix_model_params(const vbix_model *m)
+{
+	return &m->p;
+}
+
+int vbix_model_nmodes(const vbix_model *m)
+{
+	return m->n;
+}
+
+const vbix_mode_info *vbix_model_mode(const vbix_model *m, int j)
+{
+	return j >= 0 && j < m->n ? &m->mode[j] : NULL;
+}
+
+int vbix_model_ntmd(const vbix_model *m)
+{
+	return m->ntmd;
+}
+
+const vbix_tmd_info *vbix_model_tmd(const vbix_model *m, int i)
+{
+	return i >= 0 && i < m->ntmd ? &m->tmd[i] : NULL;
+}
+
+void vbix_model_shape(const vbix_model *m, int j, double x, double d[4])
+{
+	modes_eval(m->md, j, x, d);
+}
+
+const vbix_kinematics *vbix_model_kinematics(const vbix_model *m)
+{
+	return &m->kin;
+}
+
+double vbix_model_weight(const vbix_model *m)
+{
+	return m->veh.weight;
+}
+
+double vbix_model_static_deflection(const vbix_model *m)
+{
+	return m->static_deflection;
+}
+
+double vbix_model_dt(const vbix_model *m)
+{
+	return m->dt;
+}
+
+const char *vbix_model_warning(const vbix_model *m)
+{
+	return m->warning;
+}

@@ -1,0 +1,23 @@
+/* The inside of vbix_model, shared by model.c, solver.c and run.c only. */
+#ifndef VBIX_MODEL_INTERNAL_H
+#define VBIX_MODEL_INTERNAL_H
+
+#include "model.h"
+#include "modes.h"
+#include "vehicle.h"
+
+struct vbix_model {
+	vbix_params p;          /* resolved */
+	modes *md;
+	int n;
+	vbix_mode_info mode[VBIX_MAX_MODES];
+	int ntmd;
+	vbix_tmd_info tmd[VBIX_MAX_TMDS];
+	vehicle_desc veh;
+	vbix_kinematics kin;
+	double dt;
+	double static_deflection;
+	char warning[256];
+};
+
+#endif

@@ -1,0 +1,52 @@
+/* Modal analysis of a simply supported Euler-Bernoulli beam with open
+ * cracks modelled as rotational springs (MODEL.md section 2). */
+#ifndef VBIX_MODES_H
+#define VBIX_MODES_H
+
+#include "params.h"
+#include "status.h"
+
+#define MODES_MAX_SEG (VBIX_MAX_CRACKS + 1)
+
+/* The beam as the modal analysis needs it. */
+typedef struct {
+	double L;      /* m */
+	double EI;     /* N m^2 */
+	double m;      /* kg/m */
+	int ncracks;
+	double crack_x[VBIX_MAX_CRACKS];     /* m, strictly increasing, inside (0, L) */
+	double crack_theta[VBIX_MAX_CRACKS]; /* non-dimensional flexibility E I / (K_t L) */
+} modes_beam;
+
+typedef struct modes modes;
+
+/* Finds the first n natural frequencies (bracketed roots of the
+ * characteristic determinant: none skipped, none twice), their mode shapes
+ * and K_j = integral of Phi_j^2 (m), and tabulates the shapes for fast
+ * sampling. */
+int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err);
+
+/* Releases the result (NULL is fine). */
+void modes_free(modes *md);
+
+/* lambda_j (1/m) of mode j (0-based). */
+double modes_lambda(const modes *md, int j);
+
+/* omega_j (rad/s) of mode j. */
+double modes_omega(const modes *md, int j);
+
+/* K_j (m) of mode j. */
+double modes_K(const modes *md, int j);
+
+/* Exact Phi_j and its first three derivatives at x (left limit at a crack). */
+void modes_eval(const modes *md, int j, double x, double d[4]);
+
+/* Phi_j(x) and Phi_j'(x) for every mode from the table (cubic Hermite,
+ * relative error below 1e-6); dphi may be NULL. */
+void modes_sample(const modes *md, double x, double *phi, double *dphi);
+
+/* The characteristic function whose roots in lambda are the natural
+ * frequencies (scaled, bounded); exposed for tests. */
+double modes_characteristic(const modes_beam *beam, double lambda);
+
+#endif

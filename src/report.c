@@ -1,0 +1,304 @@
+/* JSON, CSV and TSV writers. Numbers use '.' (the front-ends set
+ * LC_NUMERIC to "C"); non-finite values become null. */
+#include "report.h"
+
+#include <math.h>
+#include <string.h>
+
+void report_number(FILE *f, double v)
+{
+	if (isfinite(v))
+		fprintf(f, "%.10g", v);
+	else
+		fputs("null", f);
+}
+
+static void json_string(FILE *f, const char *s)
+{
+	fputc('"', f);
+	for (; *s; s++) {
+		if (*s == '"' || *s == '\\')
+			fprintf(f, "\\%c", *s);
+		else if ((unsigned char)*s < 0x20)
+			fprintf(f, "\\u%04x", *s);
+		else
+			fputc(*s, f);
+	}
+	fputc('"', f);
+}
+
+static void key_number(FILE *f, const char *key, double v, int comma)
+{
+	fprintf(f, "%s\"%s\": ", comma ? ", " : "", key);
+	report_number(f, v);
+}
+
+void report_peaks_json(FILE *f, const vbix_peaks *p)
+{
+	fputc('{', f);
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		key_number(f, vbix_peak_names[i], p->v[i], i);
+	fputc('}', f);
+}
+
+static void modes_array(FILE *f, const vbix_model *m)
+{
+	fputc('[', f);
+	for (int j = 0; j < vbix_model_nmodes(m); j++) {
+		const vbix_mode_info *mi = vbix_model_mode(m, j);
+		fprintf(f, "%s{\"n\": %d", j ? ",\n  " : "\n  ", mi->n);
+		key_number(f, "f_hz", mi->f_hz, 1);
+		key_number(f, "omega", mi->omega, 1);
+		key_number(f, "omega_intact", mi->omega_intact, 1);
+		key_number(f, "ratio", mi->ratio, 1);
+		key_number(f, "lambda", mi->lambda, 1);
+		key_number(f, "K", mi->K, 1);
+		key_number(f, "modal_mass", mi->modal_mass, 1);
+		fputc('}', f);
+	}
+	fputs("]", f);
+}
+
+static void tmd_array(FILE *f, const vbix_model *m)
+{
+	fputc('[', f);
+	for (int i = 0; i < vbix_model_ntmd(m); i++) {
+		const vbix_tmd_info *t = vbix_model_tmd(m, i);
+		fputs(i ? ",\n  {" : "\n  {", f);
+		key_number(f, "x", t->x, 0);
+		key_number(f, "mass", t->mass, 1);
+		key_number(f, "mu", t->mu, 1);
+		key_number(f, "k", t->k, 1);
+		key_number(f, "c", t->c, 1);
+		key_number(f, "nu", t->nu, 1);
+		key_number(f, "zeta", t->zeta, 1);
+		key_number(f, "f_hz", t->f_hz, 1);
+		fputc('}', f);
+	}
+	fputs("]", f);
+}
+
+void report_modes_json(FILE *f, const vbix_model *m)
+{
+	fputs("{\"modes\": ", f);
+	modes_array(f, m);
+	fputs("}\n", f);
+}
+
+void report_tmd_json(FILE *f, const vbix_model *m)
+{
+	fputs("{\"tmd\": ", f);
+	tmd_array(f, m);
+	fputs("}\n", f);
+}
+
+static void model_object(FILE *f, const vbix_params *p)
+{
+	size_t n;
+	const vbix_param_info *reg = vbix_registry(&n);
+	fputc('{', f);
+	for (size_t i = 0; i < n; i++) {
+		char buf[64];
+		double v;
+		vbix_param_format(p, reg[i].key, buf, sizeof buf);
+		vbix_param_get(p, reg[i].key, &v, NULL);
+		fprintf(f, "%s", i ? ",\n  " : "\n  ");
+		json_string(f, reg[i].key);
+		fputs(": ", f);
+		int is_text = reg[i].type == VBIX_PT_ENUM ||
+			      (reg[i].type == VBIX_PT_ENUM_OR_REAL && p->tmd_damping != VBIX_TMDDAMP_VALUE);
+		if (reg[i].type == VBIX_PT_BOOL)
+			fputs(v != 0 ? "true" : "false", f);
+		else if (is_text)
+			json_string(f, buf);
+		else
+			report_number(f, v);
+	}
+	fputc('}', f);
+}
+
+static void case_object(FILE *f, const vbix_case_result *c, int with_stroke)
+{
+	fputs("{\"passage\": ", f);
+	report_peaks_json(f, &c->passage);
+	fputs(",\n    \"free\": ", f);
+	report_peaks_json(f, &c->free);
+	fputs(",\n    \"overall\": ", f);
+	report_peaks_json(f, &c->overall);
+	fputs(",\n    ", f);
+	key_number(f, "min_contact_force", c->min_contact_force, 0);
+	if (with_stroke) {
+		fputs(", \"max_stroke\": [", f);
+		for (int i = 0; i < c->ntmd; i++) {
+			if (i)
+				fputs(", ", f);
+			report_number(f, c->max_stroke[i]);
+		}
+		fputc(']', f);
+	}
+	fputc('}', f);
+}
+
+static void control_object(FILE *f, const vbix_run_result *r)
+{
+	fputs("{\"passage\": ", f);
+	report_peaks_json(f, &r->control_passage);
+	fputs(",\n    \"free\": ", f);
+	report_peaks_json(f, &r->control_free);
+	fputs(",\n    \"overall\": ", f);
+	report_peaks_json(f, &r->control_overall);
+	fputc('}', f);
+}
+
+static void cases_and_control(FILE *f, const vbix_run_result *r)
+{
+	fputs("{\"no_tmd\": ", f);
+	case_object(f, &r->no_tmd, 0);
+	if (r->has_tmd) {
+		fputs(",\n   \"tmd\": ", f);
+		case_object(f, &r->tmd, 1);
+	}
+	fputs("},\n \"control_pct\": ", f);
+	if (r->has_tmd)
+		control_object(f, r);
+	else
+		fputs("null", f);
+}
+
+void report_run_json(FILE *f, const vbix_model *m, const vbix_run_result *r)
+{
+	const vbix_kinematics *k = vbix_model_kinematics(m);
+	fputs("{\"units\": \"SI: m, s, kg, N, Pa, rad/s, Hz; control_pct in percent\",\n \"model\": ", f);
+	model_object(f, vbix_model_params(m));
+	fputs(",\n \"modes\": ", f);
+	modes_array(f, m);
+	fputs(",\n \"tmd\": ", f);
+	tmd_array(f, m);
+	fputs(",\n \"vehicle\": {", f);
+	key_number(f, "weight", vbix_model_weight(m), 0);
+	key_number(f, "t_entry", k->t_entry, 1);
+	key_number(f, "t_exit", k->t_exit, 1);
+	fprintf(f, ", \"stopped\": %s", k->stopped ? "true" : "false");
+	key_number(f, "t_stop", k->t_stop, 1);
+	key_number(f, "x_end", k->x_end, 1);
+	key_number(f, "t_free", k->t_free, 1);
+	key_number(f, "t_total", k->t_total, 1);
+	fputs("},\n ", f);
+	key_number(f, "dt", vbix_model_dt(m), 0);
+	fputs(",\n ", f);
+	key_number(f, "static_deflection", vbix_model_static_deflection(m), 0);
+	fputs(",\n ", f);
+	key_number(f, "daf", r->no_tmd.passage.v[VBIX_BRIDGE_DISP] / vbix_model_static_deflection(m), 0);
+	fputs(",\n \"cases\": ", f);
+	cases_and_control(f, r);
+	fputs("}\n", f);
+}
+
+static void history_header(FILE *f, const vbix_history *h, const char *suffix, char sep, int first)
+{
+	for (int c = 0; c < h->ncols; c++) {
+		if (!first || c)
+			fputc(sep, f);
+		fprintf(f, "%s%s (%s)", h->names[c], suffix, h->units[c]);
+	}
+}
+
+void report_history(FILE *f, const vbix_history *no_tmd, const vbix_history *tmd, char sep)
+{
+	history_header(f, no_tmd, "", sep, 1);
+	/* the TMD case shares t, x_v and v_v */
+	if (tmd)
+		for (int c = 3; c < tmd->ncols; c++)
+			fprintf(f, "%c%s_tmd (%s)", sep, tmd->names[c], tmd->units[c]);
+	fputc('\n', f);
+	for (size_t r = 0; r < no_tmd->nrows; r++) {
+		const double *row = no_tmd->data + r * no_tmd->ncols;
+		for (int c = 0; c < no_tmd->ncols; c++) {
+			if (c)
+				fputc(sep, f);
+			fprintf(f, "%.9g", row[c]);
+		}
+		if (tmd && r < tmd->nrows) {
+			const double *tr = tmd->data + r * tmd->ncols;
+			for (int c = 3; c < tmd->ncols; c++)
+				fprintf(f, "%c%.9g", sep, tr[c]);
+		}
+		fputc('\n', f);
+	}
+}
+
+static void axis_value(FILE *f, const vbix_sweep_axis *a, double v)
+{
+	const vbix_param_info *e = vbix_param_find(a->key);
+	if (e && e->type == VBIX_PT_ENUM && v >= 0 && e->choices[(int)v])
+		json_string(f, e->choices[(int)v]);
+	else
+		report_number(f, v);
+}
+
+void report_sweep_json(FILE *f, const vbix_params *base, const vbix_sweep_axis *axes, int naxes,
+		       const vbix_sweep_row *rows, size_t nrows)
+{
+	fputs("{\"base\": ", f);
+	model_object(f, base);
+	fputs(",\n \"axes\": [", f);
+	for (int a = 0; a < naxes; a++) {
+		const vbix_param_info *e = vbix_param_find(axes[a].key);
+		fprintf(f, "%s{\"key\": ", a ? ", " : "");
+		json_string(f, axes[a].key);
+		fputs(", \"unit\": ", f);
+		json_string(f, e ? e->unit : "");
+		fprintf(f, ", \"n\": %d}", axes[a].n);
+	}
+	fputs("],\n \"rows\": [", f);
+	for (size_t r = 0; r < nrows; r++) {
+		const vbix_sweep_row *row = &rows[r];
+		fputs(r ? ",\n {" : "\n {", f);
+		for (int a = 0; a < naxes; a++) {
+			json_string(f, axes[a].key);
+			fputs(": ", f);
+			axis_value(f, &axes[a], row->values[a]);
+			fputs(", ", f);
+		}
+		if (row->status) {
+			fputs("\"error\": ", f);
+			json_string(f, row->msg);
+			fputc('}', f);
+			continue;
+		}
+		fputs("\"cases\": ", f);
+		cases_and_control(f, &row->result);
+		fputc('}', f);
+	}
+	fputs("]}\n", f);
+}
+
+void report_sweep_csv(FILE *f, const vbix_sweep_axis *axes, int naxes, const vbix_sweep_row *rows, size_t nrows)
+{
+	for (int a = 0; a < naxes; a++) {
+		const vbix_param_info *e = vbix_param_find(axes[a].key);
+		fprintf(f, "%s%s (%s)", a ? "," : "", axes[a].key, e && e->unit[0] ? e->unit : "-");
+	}
+	static const char *const groups[] = {"no_tmd", "tmd"};
+	for (int g = 0; g < 2; g++)
+		for (int i = 0; i < VBIX_NPEAK; i++)
+			fprintf(f, ",%s_%s (%s)", groups[g], vbix_peak_names[i], vbix_peak_units[i]);
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		fprintf(f, ",control_%s (%%)", vbix_peak_names[i]);
+	fputs(",error\n", f);
+	for (size_t r = 0; r < nrows; r++) {
+		const vbix_sweep_row *row = &rows[r];
+		for (int a = 0; a < naxes; a++)
+			fprintf(f, a ? ",%.10g" : "%.10g", row->values[a]);
+		const vbix_peaks *cols[3] = {&row->result.no_tmd.overall, &row->result.tmd.overall,
+					     &row->result.control_overall};
+		for (int g = 0; g < 3; g++)
+			for (int i = 0; i < VBIX_NPEAK; i++) {
+				if (row->status || (g > 0 && !row->result.has_tmd))
+					fputc(',', f);
+				else
+					fprintf(f, ",%.10g", cols[g]->v[i]);
+			}
+		fprintf(f, ",%s\n", row->status ? row->msg : "");
+	}
+}

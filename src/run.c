@@ -1,0 +1,42 @@
+/* A run: the case without TMD, the case with, and the control percentages. */
+#include "run.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "solver.h"
+
+const char *const vbix_peak_names[VBIX_NPEAK] = {"bridge_disp", "bridge_vel", "bridge_acc",
+						 "body_disp",   "body_vel",   "body_acc",
+						 "wheel_disp",  "wheel_vel",  "wheel_acc"};
+const char *const vbix_peak_units[VBIX_NPEAK] = {"m", "m/s", "m/s^2", "m", "m/s", "m/s^2", "m", "m/s", "m/s^2"};
+
+int vbix_simulate(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_history *hist, vbix_error *err)
+{
+	return solver_run(m, with_tmd, res, hist, err);
+}
+
+static void control(const vbix_peaks *without, const vbix_peaks *with, vbix_peaks *out)
+{
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		out->v[i] = without->v[i] > 0 ? 100.0 * (without->v[i] - with->v[i]) / without->v[i] : 0.0;
+}
+
+int vbix_run(const vbix_model *m, vbix_run_result *res, vbix_history *hist_no, vbix_history *hist_tmd,
+	     vbix_error *err)
+{
+	memset(res, 0, sizeof *res);
+	int rc = solver_run(m, 0, &res->no_tmd, hist_no, err);
+	if (rc)
+		return rc;
+	res->has_tmd = vbix_model_ntmd(m) > 0;
+	if (!res->has_tmd)
+		return VBIX_OK;
+	rc = solver_run(m, 1, &res->tmd, hist_tmd, err);
+	if (rc)
+		return rc;
+	control(&res->no_tmd.passage, &res->tmd.passage, &res->control_passage);
+	control(&res->no_tmd.free, &res->tmd.free, &res->control_free);
+	control(&res->no_tmd.overall, &res->tmd.overall, &res->control_overall);
+	return VBIX_OK;
+}

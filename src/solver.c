@@ -1,0 +1,497 @@
+#include "solver.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAXS (VEHICLE_MAX_DOF + VBIX_MAX_TMDS) /* lumped DOFs */
+#define MAXL (VEHICLE_MAX_AXLES + VBIX_MAX_TMDS) /* links */
+
+/* A spring-dashpot between lumped DOF `dof` and the beam point whose
+ * modal vector is g (zero when the point is on the rigid road). */
+typedef struct {
+	int dof;          /* lumped DOF index, or -1 for a bare moving force */
+	double k, c;
+	double *g, *h;    /* Phi(x) and Phi'(x) at the contact, n each */
+	double v;         /* speed of the contact point along the beam (convective term) */
+	double r, rdot;   /* road profile under it and its rate */
+	double load;      /* static load carried onto the beam, N */
+	int on_beam;
+	int axle;         /* axle index, -1 for a TMD */
+} link;
+
+typedef struct {
+	const vbix_model *m;
+	int n, ns, nl, nv, ntmd;
+	double dt, a0, a1, a2;
+	/* beam */
+	double Mq[VBIX_MAX_MODES], Cq[VBIX_MAX_MODES], Kq[VBIX_MAX_MODES], Dinv[VBIX_MAX_MODES];
+	double phi_obs[VBIX_MAX_MODES];
+	/* lumped */
+	double Ms[MAXS], Cs[MAXS][MAXS], Einv[MAXS][MAXS];
+	link lk[MAXL];
+	double Z[MAXL][MAXL];
+	double gbuf[MAXL][VBIX_MAX_MODES], hbuf[MAXL][VBIX_MAX_MODES];
+	/* state */
+	double q[VBIX_MAX_MODES], qd[VBIX_MAX_MODES], qa[VBIX_MAX_MODES];
+	double s[MAXS], sd[MAXS], sa[MAXS];
+} sys;
+
+/* In-place inverse of a small dense matrix by Gauss-Jordan; 0 on success. */
+static int invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS])
+{
+	double w[MAXS][2 * MAXS];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < 2 * n; j++)
+			w[i][j] = j < n ? a[i][j] : (j - n == i);
+	for (int c = 0; c < n; c++) {
+		int p = c;
+		for (int r = c + 1; r < n; r++)
+			if (fabs(w[r][c]) > fabs(w[p][c]))
+				p = r;
+		if (w[p][c] == 0.0)
+			return 1;
+		if (p != c)
+			for (int j = 0; j < 2 * n; j++) {
+				double t = w[c][j];
+				w[c][j] = w[p][j];
+				w[p][j] = t;
+			}
+		double piv = w[c][c];
+		for (int j = 0; j < 2 * n; j++)
+			w[c][j] /= piv;
+		for (int r = 0; r < n; r++) {
+			if (r == c || w[r][c] == 0.0)
+				continue;
+			double f = w[r][c];
+			for (int j = 0; j < 2 * n; j++)
+				w[r][j] -= f * w[c][j];
+		}
+	}
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			inv[i][j] = w[i][n + j];
+	return 0;
+}
+
+/* Solves the small dense system a x = b (a, b destroyed); 0 on success. */
+static int solve_small(int n, double a[MAXL][MAXL], double *b)
+{
+	for (int c = 0; c < n; c++) {
+		int p = c;
+		for (int r = c + 1; r < n; r++)
+			if (fabs(a[r][c]) > fabs(a[p][c]))
+				p = r;
+		if (a[p][c] == 0.0)
+			return 1;
+		if (p != c) {
+			for (int j = 0; j < n; j++) {
+				double t = a[c][j];
+				a[c][j] = a[p][j];
+				a[p][j] = t;
+			}
+			double t = b[c];
+			b[c] = b[p];
+			b[p] = t;
+		}
+		for (int r = c + 1; r < n; r++) {
+			double f = a[r][c] / a[c][c];
+			for (int j = c; j < n; j++)
+				a[r][j] -= f * a[c][j];
+			b[r] -= f * b[c];
+		}
+	}
+	for (int r = n - 1; r >= 0; r--) {
+		double s = b[r];
+		for (int j = r + 1; j < n; j++)
+			s -= a[r][j] * b[j];
+		b[r] = s / a[r][r];
+	}
+	return 0;
+}
+
+static double dot(int n, const double *a, const double *b)
+{
+	double s = 0.0;
+	for (int i = 0; i < n; i++)
+		s += a[i] * b[i];
+	return s;
+}
+
+static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
+{
+	memset(S, 0, sizeof *S);
+	S->m = m;
+	S->n = m->n;
+	S->dt = m->dt;
+	S->a0 = 4.0 / (S->dt * S->dt);
+	S->a1 = 2.0 / S->dt;
+	S->a2 = 4.0 / S->dt;
+	const double mass = m->p.rho * m->p.A;
+	for (int j = 0; j < S->n; j++) {
+		const vbix_mode_info *mi = &m->mode[j];
+		S->Mq[j] = mass * mi->K;
+		S->Cq[j] = 2.0 * m->p.zeta * mi->omega * S->Mq[j];
+		S->Kq[j] = mi->omega * mi->omega * S->Mq[j];
+		S->Dinv[j] = 1.0 / (S->Kq[j] + S->a1 * S->Cq[j] + S->a0 * S->Mq[j]);
+	}
+	modes_sample(m->md, m->p.x_obs, S->phi_obs, NULL);
+
+	const vehicle_desc *v = &m->veh;
+	S->nv = v->ndof;
+	S->ntmd = with_tmd ? m->ntmd : 0;
+	S->ns = S->nv + S->ntmd;
+	double E[MAXS][MAXS] = {{0}};
+	for (int i = 0; i < S->nv; i++) {
+		S->Ms[i] = v->M[i];
+		for (int j = 0; j < S->nv; j++) {
+			S->Cs[i][j] = v->C[i][j];
+			E[i][j] = v->K[i][j] + S->a1 * v->C[i][j];
+		}
+		E[i][i] += S->a0 * v->M[i];
+	}
+	for (int a = 0; a < v->naxles; a++) {
+		link *l = &S->lk[S->nl];
+		l->dof = v->axle[a].dof;
+		l->k = v->axle[a].k;
+		l->c = v->axle[a].c;
+		l->load = v->axle[a].static_load;
+		l->axle = a;
+		l->g = S->gbuf[S->nl];
+		l->h = S->hbuf[S->nl];
+		S->nl++;
+	}
+	for (int i = 0; i < S->ntmd; i++) {
+		int d = S->nv + i;
+		S->Ms[d] = m->tmd[i].mass;
+		E[d][d] = S->a0 * m->tmd[i].mass;
+		link *l = &S->lk[S->nl];
+		l->dof = d;
+		l->k = m->tmd[i].k;
+		l->c = m->tmd[i].c;
+		l->axle = -1;
+		l->on_beam = 1;
+		l->g = S->gbuf[S->nl];
+		l->h = S->hbuf[S->nl];
+		modes_sample(m->md, m->tmd[i].x, l->g, NULL);
+		memset(l->h, 0, sizeof(double) * S->n);
+		S->nl++;
+	}
+	for (int e = 0; e < S->nl; e++)
+		if (S->lk[e].dof >= 0)
+			E[S->lk[e].dof][S->lk[e].dof] += S->lk[e].k + S->a1 * S->lk[e].c;
+	if (S->ns && invert(S->ns, E, S->Einv))
+		return vbix_fail(err, VBIX_ENUMERIC, "solver: singular vehicle/TMD block");
+	/* Z = I - diag(k^) E^-1 restricted to the links' DOFs (bare forces: identity) */
+	for (int e = 0; e < S->nl; e++)
+		for (int f = 0; f < S->nl; f++) {
+			double z = e == f ? 1.0 : 0.0;
+			const link *le = &S->lk[e], *lf = &S->lk[f];
+			if (le->dof >= 0 && lf->dof >= 0)
+				z -= (le->k + S->a1 * le->c) * S->Einv[le->dof][lf->dof];
+			S->Z[e][f] = z;
+		}
+	return VBIX_OK;
+}
+
+/* Places the axles at time t: modal vectors where they touch the beam,
+ * zero on the rigid road. Returns 1 if any axle is on the beam. */
+static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
+{
+	const vbix_model *m = S->m;
+	const vbix_params *p = &m->p;
+	double x, v;
+	vehicle_motion(p->x0, p->v0, p->acc, &m->kin, t, &x, &v);
+	*x_ref = x;
+	*v_ref = v;
+	int any = 0;
+	for (int e = 0; e < S->nl; e++) {
+		link *l = &S->lk[e];
+		if (l->axle < 0)
+			continue;
+		double xa = x - m->veh.axle[l->axle].offset, dr;
+		road_profile(xa, &l->r, &dr);
+		l->rdot = v * dr;
+		l->on_beam = xa >= 0.0 && xa <= p->L;
+		l->v = p->convective ? v : 0.0;
+		if (l->on_beam) {
+			modes_sample(m->md, xa, l->g, l->h);
+			any = 1;
+		} else {
+			memset(l->g, 0, sizeof(double) * S->n);
+			memset(l->h, 0, sizeof(double) * S->n);
+		}
+	}
+	return any;
+}
+
+/* Initial accelerations from equilibrium at t = 0 (everything at rest). */
+static void initial_state(sys *S)
+{
+	double x, v;
+	place_axles(S, 0.0, &x, &v);
+	for (int e = 0; e < S->nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->axle >= 0 && l->on_beam)
+			for (int j = 0; j < S->n; j++)
+				S->qa[j] += l->g[j] * l->load / S->Mq[j];
+	}
+}
+
+/* One Newmark step to t (the coupling evaluated at t). */
+static int step(sys *S, double t)
+{
+	const int n = S->n, ns = S->ns, nl = S->nl;
+	double x, v;
+	place_axles(S, t, &x, &v);
+
+	double pq[VBIX_MAX_MODES], ps[MAXS], Rq[VBIX_MAX_MODES], Rs[MAXS];
+	for (int j = 0; j < n; j++) {
+		pq[j] = S->a1 * S->q[j] + S->qd[j];
+		Rq[j] = S->Mq[j] * (S->a0 * S->q[j] + S->a2 * S->qd[j] + S->qa[j]) + S->Cq[j] * pq[j];
+	}
+	for (int i = 0; i < ns; i++) {
+		ps[i] = S->a1 * S->s[i] + S->sd[i];
+		Rs[i] = S->Ms[i] * (S->a0 * S->s[i] + S->a2 * S->sd[i] + S->sa[i]);
+	}
+	for (int i = 0; i < S->nv; i++)
+		for (int j = 0; j < S->nv; j++)
+			Rs[i] += S->Cs[i][j] * ps[j];
+
+	/* links: damping part of C p, loads and road terms */
+	double khat[MAXL], y[MAXL][VBIX_MAX_MODES];
+	for (int e = 0; e < nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->dof < 0) { /* bare moving force */
+			khat[e] = 0.0;
+			if (l->on_beam)
+				for (int j = 0; j < n; j++)
+					Rq[j] += l->load * l->g[j];
+			memset(y[e], 0, sizeof(double) * n);
+			continue;
+		}
+		khat[e] = l->k + S->a1 * l->c;
+		double rel = ps[l->dof] - dot(n, l->g, pq); /* relative a1 u + v across the link */
+		double road = l->k * l->r + l->c * l->rdot;
+		Rs[l->dof] += l->c * rel + road;
+		double beam_f = -l->c * rel - road + (l->on_beam ? l->load : 0.0);
+		for (int j = 0; j < n; j++) {
+			Rq[j] += beam_f * l->g[j];
+			y[e][j] = khat[e] * l->g[j] + l->c * l->v * l->h[j];
+		}
+	}
+
+	/* condense the lumped DOFs: Rq~ = Rq + sum_e k^_e g_e (E^-1 Rs)_d */
+	double EinvRs[MAXS];
+	for (int i = 0; i < ns; i++) {
+		double s = 0.0;
+		for (int j = 0; j < ns; j++)
+			s += S->Einv[i][j] * Rs[j];
+		EinvRs[i] = s;
+	}
+	for (int e = 0; e < nl; e++)
+		if (S->lk[e].dof >= 0)
+			for (int j = 0; j < n; j++)
+				Rq[j] += khat[e] * EinvRs[S->lk[e].dof] * S->lk[e].g[j];
+
+	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T */
+	double W[MAXL][VBIX_MAX_MODES], DG[MAXL][VBIX_MAX_MODES], cap[MAXL][MAXL], rhs[MAXL];
+	double u[VBIX_MAX_MODES];
+	for (int e = 0; e < nl; e++) {
+		for (int j = 0; j < n; j++) {
+			double s = 0.0;
+			for (int f = 0; f < nl; f++)
+				s += S->Z[e][f] * y[f][j];
+			W[e][j] = s;
+			DG[e][j] = S->Dinv[j] * S->lk[e].g[j];
+		}
+	}
+	for (int j = 0; j < n; j++)
+		u[j] = S->Dinv[j] * Rq[j];
+	for (int e = 0; e < nl; e++) {
+		for (int f = 0; f < nl; f++)
+			cap[e][f] = (e == f) + dot(n, W[e], DG[f]);
+		rhs[e] = dot(n, W[e], u);
+	}
+	if (nl && solve_small(nl, cap, rhs))
+		return VBIX_ENUMERIC;
+	double qn[VBIX_MAX_MODES];
+	for (int j = 0; j < n; j++) {
+		double s = u[j];
+		for (int e = 0; e < nl; e++)
+			s -= DG[e][j] * rhs[e];
+		qn[j] = s;
+	}
+	/* back-substitute the lumped DOFs: E s = Rs + sum_e e_d (y_e . q) */
+	double Rs2[MAXS], sn[MAXS];
+	memcpy(Rs2, Rs, sizeof(double) * ns);
+	for (int e = 0; e < nl; e++)
+		if (S->lk[e].dof >= 0)
+			Rs2[S->lk[e].dof] += dot(n, y[e], qn);
+	for (int i = 0; i < ns; i++) {
+		double s = 0.0;
+		for (int j = 0; j < ns; j++)
+			s += S->Einv[i][j] * Rs2[j];
+		sn[i] = s;
+	}
+	/* Newmark updates */
+	const double hdt = 0.5 * S->dt;
+	for (int j = 0; j < n; j++) {
+		double an = S->a0 * (qn[j] - S->q[j]) - S->a2 * S->qd[j] - S->qa[j];
+		S->qd[j] += hdt * (S->qa[j] + an);
+		S->qa[j] = an;
+		S->q[j] = qn[j];
+	}
+	for (int i = 0; i < ns; i++) {
+		double an = S->a0 * (sn[i] - S->s[i]) - S->a2 * S->sd[i] - S->sa[i];
+		S->sd[i] += hdt * (S->sa[i] + an);
+		S->sa[i] = an;
+		S->s[i] = sn[i];
+	}
+	return VBIX_OK;
+}
+
+/* ---- outputs ---- */
+
+enum { COL_T, COL_X, COL_V, COL_PEAK0 };
+
+static int history_setup(vbix_history *h, const sys *S, size_t rows)
+{
+	memset(h, 0, sizeof *h);
+	h->ncols = COL_PEAK0 + VBIX_NPEAK + 1 + 2 * S->ntmd + S->n;
+	h->names = calloc(h->ncols, sizeof *h->names);
+	h->units = calloc(h->ncols, sizeof *h->units);
+	h->data = malloc(sizeof(double) * rows * h->ncols);
+	if (!h->names || !h->units || !h->data) {
+		vbix_history_free(h);
+		return VBIX_ENOMEM;
+	}
+	h->cap = rows;
+	int c = 0;
+	static const char *const fixed[][2] = {{"t", "s"}, {"x_v", "m"}, {"v_v", "m/s"}};
+	for (int i = 0; i < 3; i++, c++) {
+		snprintf(h->names[c], sizeof h->names[c], "%s", fixed[i][0]);
+		snprintf(h->units[c], sizeof h->units[c], "%s", fixed[i][1]);
+	}
+	for (int i = 0; i < VBIX_NPEAK; i++, c++) {
+		snprintf(h->names[c], sizeof h->names[c], "%s", vbix_peak_names[i]);
+		snprintf(h->units[c], sizeof h->units[c], "%s", vbix_peak_units[i]);
+	}
+	snprintf(h->names[c], sizeof h->names[c], "contact_force");
+	snprintf(h->units[c++], sizeof h->units[0], "N");
+	for (int i = 0; i < S->ntmd; i++) {
+		snprintf(h->names[c], sizeof h->names[c], "tmd%d_disp", i + 1);
+		snprintf(h->units[c++], sizeof h->units[0], "m");
+		snprintf(h->names[c], sizeof h->names[c], "tmd%d_stroke", i + 1);
+		snprintf(h->units[c++], sizeof h->units[0], "m");
+	}
+	for (int j = 0; j < S->n; j++) {
+		snprintf(h->names[c], sizeof h->names[c], "mode%d_disp", j + 1);
+		snprintf(h->units[c++], sizeof h->units[0], "m");
+	}
+	return VBIX_OK;
+}
+
+static double contact_force(const sys *S)
+{
+	const link *l = &S->lk[0];
+	if (l->axle < 0)
+		return 0.0;
+	if (l->dof < 0)
+		return l->load;
+	double wc = dot(S->n, l->g, S->q);
+	double wcd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+	return l->load + l->k * (S->s[l->dof] - wc - l->r) + l->c * (S->sd[l->dof] - wcd - l->rdot);
+}
+
+static void update_peaks(vbix_peaks *pk, const double *val)
+{
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		if (fabs(val[i]) > pk->v[i])
+			pk->v[i] = fabs(val[i]);
+}
+
+static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int in_passage)
+{
+	const int n = S->n;
+	double x, v;
+	vehicle_motion(S->m->p.x0, S->m->p.v0, S->m->p.acc, &S->m->kin, t, &x, &v);
+	double val[VBIX_NPEAK] = {dot(n, S->phi_obs, S->q), dot(n, S->phi_obs, S->qd), dot(n, S->phi_obs, S->qa)};
+	if (S->nv >= 2) {
+		val[VBIX_BODY_DISP] = S->s[0], val[VBIX_BODY_VEL] = S->sd[0], val[VBIX_BODY_ACC] = S->sa[0];
+		val[VBIX_WHEEL_DISP] = S->s[1], val[VBIX_WHEEL_VEL] = S->sd[1], val[VBIX_WHEEL_ACC] = S->sa[1];
+	}
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		if (fabs(val[i]) > res->overall.v[i]) {
+			res->overall.v[i] = fabs(val[i]);
+			res->peak_time[i] = t;
+		}
+	update_peaks(in_passage ? &res->passage : &res->free, val);
+	double fc = contact_force(S);
+	if (S->lk[0].on_beam && fc < res->min_contact_force)
+		res->min_contact_force = fc;
+	double stroke[VBIX_MAX_TMDS];
+	for (int i = 0; i < S->ntmd; i++) {
+		const link *l = &S->lk[S->nl - S->ntmd + i];
+		stroke[i] = S->s[S->nv + i] - dot(n, l->g, S->q);
+		if (fabs(stroke[i]) > res->max_stroke[i])
+			res->max_stroke[i] = fabs(stroke[i]);
+	}
+	if (!h || h->nrows >= h->cap)
+		return;
+	double *row = h->data + h->nrows++ * h->ncols;
+	int c = 0;
+	row[c++] = t, row[c++] = x, row[c++] = v;
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		row[c++] = val[i];
+	row[c++] = S->lk[0].on_beam || S->lk[0].dof >= 0 ? fc : 0.0;
+	for (int i = 0; i < S->ntmd; i++) {
+		row[c++] = S->s[S->nv + i];
+		row[c++] = stroke[i];
+	}
+	for (int j = 0; j < n; j++)
+		row[c++] = S->phi_obs[j] * S->q[j];
+}
+
+int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_history *hist, vbix_error *err)
+{
+	sys *S = malloc(sizeof *S);
+	if (!S)
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
+	int rc = setup(S, m, with_tmd, err);
+	if (rc) {
+		free(S);
+		return rc;
+	}
+	memset(res, 0, sizeof *res);
+	res->ntmd = S->ntmd;
+	res->min_contact_force = INFINITY;
+
+	const double dt = m->dt;
+	const long n_pass = lround(m->kin.t_end / dt), n_total = n_pass + lround(m->kin.t_free / dt);
+	if (hist && history_setup(hist, S, (size_t)n_total + 1)) {
+		free(S);
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %ld history rows", n_total + 1);
+	}
+	initial_state(S);
+	record(S, res, hist, 0.0, 1);
+	for (long k = 1; k <= n_total; k++) {
+		double t = k * dt;
+		if (step(S, t)) {
+			free(S);
+			return vbix_fail(err, VBIX_ENUMERIC, "solver: singular system at t = %g s", t);
+		}
+		record(S, res, hist, t, k <= n_pass);
+	}
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		if (!isfinite(res->overall.v[i])) {
+			free(S);
+			return vbix_fail(err, VBIX_ENUMERIC, "solver: %s is not finite (unstable parameters?)",
+					 vbix_peak_names[i]);
+		}
+	if (!isfinite(res->min_contact_force))
+		res->min_contact_force = m->veh.weight; /* never on the span */
+	free(S);
+	return VBIX_OK;
+}

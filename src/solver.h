@@ -1,0 +1,15 @@
+/* Time integration of the coupled beam-vehicle-TMD system (MODEL.md
+ * section 5): Newmark average acceleration on the second-order system, the
+ * vehicle and TMD DOFs condensed out and the time-varying low-rank coupling
+ * solved by the Woodbury identity, so a step costs O(modes x links). */
+#ifndef VBIX_SOLVER_H
+#define VBIX_SOLVER_H
+
+#include "model_internal.h"
+#include "run.h"
+
+/* Integrates one case (with or without the model's TMDs) over the passage
+ * and the free phase; fills res and, if hist is not NULL, the histories. */
+int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_history *hist, vbix_error *err);
+
+#endif

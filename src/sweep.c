@@ -1,0 +1,234 @@
+/* Parametric sweeps on a pool of threads; each row is independent and
+ * written to its own slot, so the order never depends on scheduling. */
+#include "sweep.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "model_internal.h"
+
+#define MAX_VALUES VBIX_SWEEP_MAX_ROWS
+
+/* Splits "12.5km/h" into its number part and unit part. */
+static const char *unit_suffix(const char *text)
+{
+	const char *s = text;
+	while (*s && (isdigit((unsigned char)*s) || strchr("+-.eE", *s)))
+		s++;
+	return s;
+}
+
+static int parse_part(const vbix_param_info *e, const char *part, const char *unit, double span, double *out,
+		      vbix_error *err)
+{
+	char buf[96];
+	if (*unit && !*unit_suffix(part))
+		snprintf(buf, sizeof buf, "%s%s", part, unit);
+	else
+		snprintf(buf, sizeof buf, "%s", part);
+	return vbix_parse_quantity(buf, e->unit, span, out, err);
+}
+
+int vbix_sweep_axis_parse(const char *key, const char *text, double span, vbix_sweep_axis *axis, vbix_error *err)
+{
+	memset(axis, 0, sizeof *axis);
+	const vbix_param_info *e = vbix_param_find(key);
+	if (!e)
+		return vbix_fail(err, VBIX_EINPUT, "--vary %s: unknown parameter (did you mean %s?)", key,
+				 vbix_param_suggest(key));
+	snprintf(axis->key, sizeof axis->key, "%s", key);
+	char work[1024];
+	if (strlen(text) >= sizeof work)
+		return vbix_fail(err, VBIX_EINPUT, "--vary %s: value list too long", key);
+	snprintf(work, sizeof work, "%s", text);
+
+	if (strchr(work, ':')) {
+		char *parts[3];
+		int np = 0;
+		for (char *tok = strtok(work, ":"); tok && np < 3; tok = strtok(NULL, ":"))
+			parts[np++] = tok;
+		if (np != 3 || strtok(NULL, ":"))
+			return vbix_fail(err, VBIX_EINPUT, "--vary %s=%s: a range is START:STOP:STEP", key, text);
+		if (e->type != VBIX_PT_REAL && e->type != VBIX_PT_INT)
+			return vbix_fail(err, VBIX_EINPUT, "--vary %s: a range needs a numeric parameter; list the values",
+					 key);
+		const char *unit = unit_suffix(parts[2]);
+		double v[3];
+		for (int i = 0; i < 3; i++) {
+			vbix_error perr;
+			if (parse_part(e, parts[i], unit, span, &v[i], &perr))
+				return vbix_fail(err, VBIX_EINPUT, "--vary %s: %s", key, perr.msg);
+		}
+		if (v[2] == 0 || (v[1] - v[0]) * v[2] < 0)
+			return vbix_fail(err, VBIX_EINPUT, "--vary %s=%s: STEP must be non-zero and go from START to STOP",
+					 key, text);
+		double count = floor((v[1] - v[0]) / v[2] + 1e-9) + 1;
+		if (count > MAX_VALUES)
+			return vbix_fail(err, VBIX_EINPUT, "--vary %s=%s: %.0f values, more than the limit of %d", key,
+					 text, count, MAX_VALUES);
+		axis->n = (int)count;
+		axis->values = malloc(sizeof(double) * axis->n);
+		if (!axis->values)
+			return vbix_fail(err, VBIX_ENOMEM, "out of memory");
+		for (int i = 0; i < axis->n; i++)
+			axis->values[i] = v[0] + i * v[2];
+		return VBIX_OK;
+	}
+	/* a list: each value through the registry (units, enum names, on/off) */
+	int cap = 1;
+	for (const char *c = work; *c; c++)
+		cap += *c == ',';
+	axis->values = malloc(sizeof(double) * cap);
+	if (!axis->values)
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
+	const char *last = strrchr(work, ',');
+	const char *unit = e->type == VBIX_PT_REAL ? unit_suffix(last ? last + 1 : work) : "";
+	vbix_params scratch;
+	vbix_params_default(&scratch);
+	scratch.L = span;
+	for (char *tok = strtok(work, ","); tok; tok = strtok(NULL, ",")) {
+		char buf[96];
+		if (*unit && !*unit_suffix(tok))
+			snprintf(buf, sizeof buf, "%s%s", tok, unit);
+		else
+			snprintf(buf, sizeof buf, "%s", tok);
+		int rc = vbix_param_set(&scratch, key, buf, err);
+		if (rc) {
+			vbix_sweep_axis_free(axis);
+			return rc;
+		}
+		vbix_param_get(&scratch, key, &axis->values[axis->n++], NULL);
+	}
+	if (!axis->n) {
+		vbix_sweep_axis_free(axis);
+		return vbix_fail(err, VBIX_EINPUT, "--vary %s: no values", key);
+	}
+	return VBIX_OK;
+}
+
+void vbix_sweep_axis_free(vbix_sweep_axis *axis)
+{
+	free(axis->values);
+	axis->values = NULL;
+	axis->n = 0;
+}
+
+typedef struct {
+	const vbix_params *base;
+	const vbix_sweep_axis *axes;
+	int naxes;
+	vbix_sweep_row *rows;
+	size_t nrows;
+	atomic_size_t next, done;
+	atomic_int cancel;
+	vbix_sweep_progress progress;
+	void *ctx;
+	pthread_mutex_t lock;
+} sweep_job;
+
+static void run_row(sweep_job *J, size_t r)
+{
+	vbix_sweep_row *row = &J->rows[r];
+	vbix_params p = *J->base;
+	vbix_error err;
+	vbix_error_clear(&err);
+	size_t rest = r;
+	for (int a = J->naxes - 1; a >= 0; a--) {
+		const vbix_sweep_axis *ax = &J->axes[a];
+		row->values[a] = ax->values[rest % ax->n];
+		rest /= ax->n;
+	}
+	int rc = VBIX_OK;
+	for (int a = 0; a < J->naxes && !rc; a++)
+		rc = vbix_param_set_number(&p, J->axes[a].key, row->values[a], &err);
+	vbix_model *m = NULL;
+	if (!rc)
+		rc = vbix_model_new(&p, &m, &err);
+	if (!rc)
+		rc = vbix_run(m, &row->result, NULL, NULL, &err);
+	vbix_model_free(m);
+	row->status = rc;
+	snprintf(row->msg, sizeof row->msg, "%s", rc ? err.msg : "");
+}
+
+static void *worker(void *arg)
+{
+	sweep_job *J = arg;
+	for (;;) {
+		if (atomic_load(&J->cancel))
+			break;
+		size_t r = atomic_fetch_add(&J->next, 1);
+		if (r >= J->nrows)
+			break;
+		run_row(J, r);
+		size_t done = atomic_fetch_add(&J->done, 1) + 1;
+		if (J->progress) {
+			pthread_mutex_lock(&J->lock);
+			if (J->progress(J->ctx, done, J->nrows))
+				atomic_store(&J->cancel, 1);
+			pthread_mutex_unlock(&J->lock);
+		}
+	}
+	return NULL;
+}
+
+int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, int jobs,
+	       vbix_sweep_progress progress, void *ctx, vbix_sweep_row **rows_out, size_t *nrows_out,
+	       vbix_error *err)
+{
+	*rows_out = NULL;
+	*nrows_out = 0;
+	if (naxes < 1 || naxes > VBIX_SWEEP_MAX_AXES)
+		return vbix_fail(err, VBIX_EINPUT, "sweep: 1 to %d --vary axes, not %d", VBIX_SWEEP_MAX_AXES, naxes);
+	double total = 1;
+	for (int a = 0; a < naxes; a++) {
+		if (!vbix_param_find(axes[a].key))
+			return vbix_fail(err, VBIX_EINPUT, "sweep: unknown parameter '%s'", axes[a].key);
+		for (int b = 0; b < a; b++)
+			if (!strcmp(axes[a].key, axes[b].key))
+				return vbix_fail(err, VBIX_EINPUT, "sweep: %s varied twice", axes[a].key);
+		total *= axes[a].n;
+	}
+	if (total > VBIX_SWEEP_MAX_ROWS)
+		return vbix_fail(err, VBIX_EINPUT, "sweep: %.0f runs, more than the limit of %d; use fewer values",
+				 total, VBIX_SWEEP_MAX_ROWS);
+	sweep_job J = {.base = base, .axes = axes, .naxes = naxes, .nrows = (size_t)total,
+		       .progress = progress, .ctx = ctx};
+	atomic_init(&J.next, 0);
+	atomic_init(&J.done, 0);
+	atomic_init(&J.cancel, 0);
+	J.rows = calloc(J.nrows, sizeof *J.rows);
+	if (!J.rows)
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu sweep rows", J.nrows);
+	pthread_mutex_init(&J.lock, NULL);
+	if (jobs <= 0) {
+		long nc = sysconf(_SC_NPROCESSORS_ONLN);
+		jobs = nc > 0 ? (int)nc : 1;
+	}
+	if ((size_t)jobs > J.nrows)
+		jobs = (int)J.nrows;
+	if (jobs > 256)
+		jobs = 256;
+	pthread_t th[256];
+	int started = 0;
+	for (int i = 1; i < jobs; i++)
+		if (!pthread_create(&th[started], NULL, worker, &J))
+			started++;
+	worker(&J);
+	for (int i = 0; i < started; i++)
+		pthread_join(th[i], NULL);
+	pthread_mutex_destroy(&J.lock);
+	if (atomic_load(&J.cancel)) {
+		free(J.rows);
+		return vbix_fail(err, VBIX_ECANCEL, "sweep cancelled");
+	}
+	*rows_out = J.rows;
+	*nrows_out = J.nrows;
+	return VBIX_OK;
+}
