@@ -134,6 +134,20 @@ static int sb_panic(lua_State *L)
 	return 0;
 }
 
+/* __index of _G in the sandbox: a clear error for the libraries left out,
+ * nil for any other unknown global. */
+static int sb_missing_global(lua_State *L)
+{
+	static const char *const absent[] = {"io", "os", "package", "debug", "require", "dofile", "loadfile",
+					     "coroutine", NULL};
+	const char *name = lua_tostring(L, 2);
+	for (int i = 0; name && absent[i]; i++)
+		if (!strcmp(name, absent[i]))
+			return luaL_error(L, "'%s' is not available in the sandbox (files are written with "
+					     "vbix.write_csv/write_json/write_text; --trust lifts the sandbox)", name);
+	return 0;
+}
+
 static void sb_open_sandboxed(lua_State *L)
 {
 	static const luaL_Reg libs[] = {
@@ -157,6 +171,12 @@ static void sb_open_sandboxed(lua_State *L)
 	lua_getglobal(L, LUA_STRLIBNAME);
 	lua_pushnil(L);
 	lua_setfield(L, -2, "dump");
+	lua_pop(L, 1);
+	lua_pushglobaltable(L);
+	lua_createtable(L, 0, 1);
+	lua_pushcfunction(L, sb_missing_global);
+	lua_setfield(L, -2, "__index");
+	lua_setmetatable(L, -2);
 	lua_pop(L, 1);
 }
 
