@@ -42,6 +42,10 @@ add_library(vbix_engine STATIC
   src/sweep.c
 )
 target_include_directories(vbix_engine PUBLIC src)
+# the time-stepping loops gain ~15 % from -O3 (bench/bench.c)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(vbix_engine PRIVATE -O3)
+endif()
 target_link_libraries(vbix_engine PUBLIC m Threads::Threads)
 
 # Front-end pieces shared by the CLI, the TUI and the Lua layer.

@@ -12,8 +12,8 @@
 
 /* Steps per period of the highest frequency kept, and the fewest steps in a
  * passage; chosen so that peaks change by < 0.1 % when dt is halved
- * (tests/test_solver.c checks it). */
-#define STEPS_PER_PERIOD 12.0
+ * (tests/test_solver.c checks it); 12 steps left bridge accelerations 0.34 % off. */
+#define STEPS_PER_PERIOD 32.0
 #define MIN_STEPS_PASSAGE 800.0
 
 static int sort_cracks(const vbix_params *p, modes_beam *b)
@@ -60,13 +60,13 @@ static int design_tmds(vbix_model *m, vbix_error *err)
 				return vbix_fail(err, VBIX_EINPUT,
 						 "tmd.rule = %s gives no real tuning ratio for tmd.mu = %g, bridge.zeta = %g",
 						 vbix_tmd_rule_names[p->tmd_rule], p->tmd_mu, p->zeta);
-			t->nu = nu;
 			t->k = mass * pow(nu * omega_ref, 2);
 		} else {
 			t->k = p->tmd[i].k;
-			t->nu = sqrt(t->k / mass) / omega_ref;
 		}
 		double omega_z = sqrt(t->k / mass);
+		/* against the intact beam always: re-tuned, it is the paper's nu_m */
+		t->nu = omega_z / m->mode[0].omega_intact;
 		t->f_hz = omega_z / (2 * M_PI);
 		if (isnan(p->tmd[i].c)) {
 			t->zeta = zeta;

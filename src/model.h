@@ -25,7 +25,7 @@ typedef struct {
 	double mass;   /* kg */
 	double k;      /* N/m */
 	double c;      /* N s/m */
-	double nu;     /* tuning ratio omega_z / omega_1(intact) (or damaged, see tune_to) */
+	double nu;     /* omega_z / omega_1 of the intact beam (tune_to = damaged: the paper's nu_m) */
 	double zeta;   /* damping ratio of the TMD */
 	double f_hz;   /* Hz, omega_z / 2 pi */
 	double mu;     /* mass ratio against the intact modal mass m L / 2 */

@@ -33,6 +33,13 @@ typedef struct {
 	link lk[MAXL];
 	double Z[MAXL][MAXL];
 	double gbuf[MAXL][VBIX_MAX_MODES], hbuf[MAXL][VBIX_MAX_MODES];
+	/* per link: k^ = k + a1 c, y = k^ g + c v h, W = Z Y^T row, DG = D^-1 g;
+	 * constant for TMD links (computed once), per step for axles */
+	int nax; /* links 0..nax-1 are axles, nax..nl-1 TMDs */
+	double khat[MAXL];
+	double y[MAXL][VBIX_MAX_MODES], W[MAXL][VBIX_MAX_MODES], DG[MAXL][VBIX_MAX_MODES];
+	double cap_tmd[MAXL][MAXL]; /* I + W DG^T among TMD links */
+	double x_ref, v_ref; /* vehicle position and speed at the current step */
 	/* state */
 	double q[VBIX_MAX_MODES], qd[VBIX_MAX_MODES], qa[VBIX_MAX_MODES];
 	double s[MAXS], sd[MAXS], sa[MAXS];
@@ -111,12 +118,21 @@ static int solve_small(int n, double a[MAXL][MAXL], double *b)
 	return 0;
 }
 
+/* Four partial sums: independent chains the CPU can overlap (strict IEEE
+ * order forbids the compiler from doing this itself). */
 static double dot(int n, const double *a, const double *b)
 {
-	double s = 0.0;
-	for (int i = 0; i < n; i++)
-		s += a[i] * b[i];
-	return s;
+	double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+	int i = 0;
+	for (; i + 3 < n; i += 4) {
+		s0 += a[i] * b[i];
+		s1 += a[i + 1] * b[i + 1];
+		s2 += a[i + 2] * b[i + 2];
+		s3 += a[i + 3] * b[i + 3];
+	}
+	for (; i < n; i++)
+		s0 += a[i] * b[i];
+	return (s0 + s1) + (s2 + s3);
 }
 
 static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
@@ -162,6 +178,7 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
 		l->h = S->hbuf[S->nl];
 		S->nl++;
 	}
+	S->nax = S->nl;
 	for (int i = 0; i < S->ntmd; i++) {
 		int d = S->nv + i;
 		S->Ms[d] = m->tmd[i].mass;
@@ -192,6 +209,28 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
 				z -= (le->k + S->a1 * le->c) * S->Einv[le->dof][lf->dof];
 			S->Z[e][f] = z;
 		}
+	/* the vehicle and TMD blocks of E are uncoupled, so Z is block diagonal
+	 * and everything about the TMD links is constant */
+	for (int e = 0; e < S->nl; e++) {
+		link *l = &S->lk[e];
+		S->khat[e] = l->dof >= 0 ? l->k + S->a1 * l->c : 0.0;
+		if (e < S->nax)
+			continue;
+		for (int j = 0; j < S->n; j++) {
+			S->y[e][j] = S->khat[e] * l->g[j];
+			S->DG[e][j] = S->Dinv[j] * l->g[j];
+		}
+	}
+	for (int e = S->nax; e < S->nl; e++)
+		for (int j = 0; j < S->n; j++) {
+			double w = 0.0;
+			for (int f = S->nax; f < S->nl; f++)
+				w += S->Z[e][f] * S->y[f][j];
+			S->W[e][j] = w;
+		}
+	for (int e = S->nax; e < S->nl; e++)
+		for (int f = S->nax; f < S->nl; f++)
+			S->cap_tmd[e][f] = (e == f) + dot(S->n, S->W[e], S->DG[f]);
 	return VBIX_OK;
 }
 
@@ -203,8 +242,8 @@ static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
 	const vbix_params *p = &m->p;
 	double x, v;
 	vehicle_motion(p->x0, p->v0, p->acc, &m->kin, t, &x, &v);
-	*x_ref = x;
-	*v_ref = v;
+	*x_ref = S->x_ref = x;
+	*v_ref = S->v_ref = v;
 	int any = 0;
 	for (int e = 0; e < S->nl; e++) {
 		link *l = &S->lk[e];
@@ -213,12 +252,13 @@ static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
 		double xa = x - m->veh.axle[l->axle].offset, dr;
 		road_profile(xa, &l->r, &dr);
 		l->rdot = v * dr;
+		int was_on = l->on_beam;
 		l->on_beam = xa >= 0.0 && xa <= p->L;
 		l->v = p->convective ? v : 0.0;
 		if (l->on_beam) {
 			modes_sample(m->md, xa, l->g, l->h);
 			any = 1;
-		} else {
+		} else if (was_on) {
 			memset(l->g, 0, sizeof(double) * S->n);
 			memset(l->h, 0, sizeof(double) * S->n);
 		}
@@ -259,26 +299,39 @@ static int step(sys *S, double t)
 		for (int j = 0; j < S->nv; j++)
 			Rs[i] += S->Cs[i][j] * ps[j];
 
-	/* links: damping part of C p, loads and road terms */
-	double khat[MAXL], y[MAXL][VBIX_MAX_MODES];
+	/* links: damping part of C p, static loads and road terms; act[] lists
+	 * the links that touch the beam this step */
+	int act[MAXL], na = 0;
 	for (int e = 0; e < nl; e++) {
 		const link *l = &S->lk[e];
 		if (l->dof < 0) { /* bare moving force */
-			khat[e] = 0.0;
 			if (l->on_beam)
 				for (int j = 0; j < n; j++)
 					Rq[j] += l->load * l->g[j];
-			memset(y[e], 0, sizeof(double) * n);
 			continue;
 		}
-		khat[e] = l->k + S->a1 * l->c;
-		double rel = ps[l->dof] - dot(n, l->g, pq); /* relative a1 u + v across the link */
+		double rel = ps[l->dof] - (l->on_beam ? dot(n, l->g, pq) : 0.0);
 		double road = l->k * l->r + l->c * l->rdot;
 		Rs[l->dof] += l->c * rel + road;
-		double beam_f = -l->c * rel - road + (l->on_beam ? l->load : 0.0);
-		for (int j = 0; j < n; j++) {
+		if (!l->on_beam)
+			continue;
+		act[na++] = e;
+		double beam_f = -l->c * rel - road + l->load;
+		for (int j = 0; j < n; j++)
 			Rq[j] += beam_f * l->g[j];
-			y[e][j] = khat[e] * l->g[j] + l->c * l->v * l->h[j];
+		if (e < S->nax)
+			for (int j = 0; j < n; j++) {
+				S->y[e][j] = S->khat[e] * l->g[j] + l->c * l->v * l->h[j];
+				S->DG[e][j] = S->Dinv[j] * l->g[j];
+			}
+	}
+	for (int a = 0; a < na && act[a] < S->nax; a++) {
+		int e = act[a];
+		for (int j = 0; j < n; j++) {
+			double w = 0.0;
+			for (int b = 0; b < na && act[b] < S->nax; b++)
+				w += S->Z[e][act[b]] * S->y[act[b]][j];
+			S->W[e][j] = w;
 		}
 	}
 
@@ -290,49 +343,42 @@ static int step(sys *S, double t)
 			s += S->Einv[i][j] * Rs[j];
 		EinvRs[i] = s;
 	}
-	for (int e = 0; e < nl; e++)
-		if (S->lk[e].dof >= 0)
-			for (int j = 0; j < n; j++)
-				Rq[j] += khat[e] * EinvRs[S->lk[e].dof] * S->lk[e].g[j];
-
-	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T */
-	double W[MAXL][VBIX_MAX_MODES], DG[MAXL][VBIX_MAX_MODES], cap[MAXL][MAXL], rhs[MAXL];
-	double u[VBIX_MAX_MODES];
-	for (int e = 0; e < nl; e++) {
-		for (int j = 0; j < n; j++) {
-			double s = 0.0;
-			for (int f = 0; f < nl; f++)
-				s += S->Z[e][f] * y[f][j];
-			W[e][j] = s;
-			DG[e][j] = S->Dinv[j] * S->lk[e].g[j];
-		}
+	for (int a = 0; a < na; a++) {
+		int e = act[a];
+		double f = S->khat[e] * EinvRs[S->lk[e].dof];
+		for (int j = 0; j < n; j++)
+			Rq[j] += f * S->lk[e].g[j];
 	}
+
+	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T over the active links */
+	double cap[MAXL][MAXL], rhs[MAXL], u[VBIX_MAX_MODES];
 	for (int j = 0; j < n; j++)
 		u[j] = S->Dinv[j] * Rq[j];
-	for (int e = 0; e < nl; e++) {
-		for (int f = 0; f < nl; f++)
-			cap[e][f] = (e == f) + dot(n, W[e], DG[f]);
-		rhs[e] = dot(n, W[e], u);
+	for (int a = 0; a < na; a++) {
+		int e = act[a];
+		for (int b = 0; b < na; b++) {
+			int f = act[b];
+			cap[a][b] = e >= S->nax && f >= S->nax ? S->cap_tmd[e][f] : (a == b) + dot(n, S->W[e], S->DG[f]);
+		}
+		rhs[a] = dot(n, S->W[e], u);
 	}
-	if (nl && solve_small(nl, cap, rhs))
+	if (na && solve_small(na, cap, rhs))
 		return VBIX_ENUMERIC;
 	double qn[VBIX_MAX_MODES];
-	for (int j = 0; j < n; j++) {
-		double s = u[j];
-		for (int e = 0; e < nl; e++)
-			s -= DG[e][j] * rhs[e];
-		qn[j] = s;
+	memcpy(qn, u, sizeof(double) * n);
+	for (int a = 0; a < na; a++) {
+		const double *dg = S->DG[act[a]];
+		for (int j = 0; j < n; j++)
+			qn[j] -= dg[j] * rhs[a];
 	}
 	/* back-substitute the lumped DOFs: E s = Rs + sum_e e_d (y_e . q) */
-	double Rs2[MAXS], sn[MAXS];
-	memcpy(Rs2, Rs, sizeof(double) * ns);
-	for (int e = 0; e < nl; e++)
-		if (S->lk[e].dof >= 0)
-			Rs2[S->lk[e].dof] += dot(n, y[e], qn);
+	double sn[MAXS];
+	for (int a = 0; a < na; a++)
+		Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
 	for (int i = 0; i < ns; i++) {
 		double s = 0.0;
 		for (int j = 0; j < ns; j++)
-			s += S->Einv[i][j] * Rs2[j];
+			s += S->Einv[i][j] * Rs[j];
 		sn[i] = s;
 	}
 	/* Newmark updates */
@@ -415,8 +461,7 @@ static void update_peaks(vbix_peaks *pk, const double *val)
 static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int in_passage)
 {
 	const int n = S->n;
-	double x, v;
-	vehicle_motion(S->m->p.x0, S->m->p.v0, S->m->p.acc, &S->m->kin, t, &x, &v);
+	const double x = S->x_ref, v = S->v_ref;
 	double val[VBIX_NPEAK] = {dot(n, S->phi_obs, S->q), dot(n, S->phi_obs, S->qd), dot(n, S->phi_obs, S->qa)};
 	if (S->nv >= 2) {
 		val[VBIX_BODY_DISP] = S->s[0], val[VBIX_BODY_VEL] = S->sd[0], val[VBIX_BODY_ACC] = S->sa[0];

@@ -1,0 +1,266 @@
+/* The time integration against independent references: a damped SDOF under
+ * a moving force (closed form) and the order of convergence in dt, Fryba's
+ * moving-force series, the static limit after braking to a stop, the paper's
+ * orientation numbers, a vanishing TMD, and convergence of the default step. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "check.h"
+#include "vbix.h"
+
+static vbix_params pakrashi(void)
+{
+	vbix_params p;
+	vbix_params_default(&p);
+	p.convective = 0; /* the paper's preset */
+	return p;
+}
+
+static vbix_model *build(const vbix_params *p)
+{
+	vbix_model *m = NULL;
+	vbix_error err;
+	if (vbix_model_new(p, &m, &err))
+		fprintf(stderr, "vbix_model_new: %s\n", err.msg);
+	return m;
+}
+
+static int simulate(const vbix_model *m, int with_tmd, vbix_case_result *r, vbix_history *h)
+{
+	vbix_error err;
+	int rc = vbix_simulate(m, with_tmd, r, h, &err);
+	if (rc)
+		fprintf(stderr, "vbix_simulate: %s\n", err.msg);
+	return rc;
+}
+
+/* q'' + 2 z w q' + w^2 q = f0 sin(W t) from rest. */
+static double sdof_harmonic(double f0, double w, double z, double W, double t)
+{
+	double D = pow(w * w - W * W, 2) + pow(2 * z * w * W, 2);
+	double A = f0 * (w * w - W * W) / D, B = -f0 * 2 * z * w * W / D;
+	double wd = w * sqrt(1 - z * z);
+	double C1 = -B, C2 = (z * w * C1 - A * W) / wd;
+	return A * sin(W * t) + B * cos(W * t) + exp(-z * w * t) * (C1 * cos(wd * t) + C2 * sin(wd * t));
+}
+
+/* Max error of the midspan deflection over the passage, one mode, force model. */
+static double sdof_error(double dt, double *dt_used)
+{
+	vbix_params p = pakrashi();
+	p.vehicle_model = VBIX_VEHICLE_FORCE;
+	p.modes = 1;
+	p.zeta = 0.05;
+	p.tmd_count = 0;
+	p.dt = dt;
+	vbix_model *m = build(&p);
+	vbix_case_result r;
+	vbix_history h;
+	if (!m || simulate(m, 0, &r, &h))
+		return NAN;
+	*dt_used = vbix_model_dt(m);
+	const vbix_mode_info *mi = vbix_model_mode(m, 0);
+	double f0 = vbix_model_weight(m) / mi->modal_mass, W = M_PI * p.v0 / p.L;
+	int ct = vbix_history_col(&h, "t"), cw = vbix_history_col(&h, "bridge_disp");
+	double t_exit = vbix_model_kinematics(m)->t_exit, emax = 0;
+	for (size_t i = 0; i < h.nrows; i++) {
+		const double *row = h.data + i * h.ncols;
+		if (row[ct] > t_exit)
+			break;
+		double e = fabs(row[cw] - sdof_harmonic(f0, mi->omega, p.zeta, W, row[ct]));
+		emax = fmax(emax, e);
+	}
+	vbix_history_free(&h);
+	vbix_model_free(m);
+	return emax;
+}
+
+static void test_sdof_convergence(void)
+{
+	double dts[4] = {0.02, 0.01, 0.005, 0.0025}, err[4], used[4];
+	for (int i = 0; i < 4; i++)
+		err[i] = sdof_error(dts[i], &used[i]);
+	for (int i = 1; i < 4; i++) {
+		double order = log(err[i - 1] / err[i]) / log(used[i - 1] / used[i]);
+		CHECK_CLOSE(order, 2.0, 0, 0.1, "Newmark order in dt between %g and %g s (errors %.3g, %.3g m)",
+			    used[i - 1], used[i], err[i - 1], err[i]);
+	}
+	CHECK(err[3] < 1e-4 * 0.0142, "SDOF error at dt %g s: %.3g m", used[3], err[3]);
+}
+
+static void test_fryba(void)
+{
+	static const double alphas[] = {0.05, 0.2, 0.5, 0.8, 1.2};
+	for (size_t a = 0; a < sizeof alphas / sizeof alphas[0]; a++) {
+		vbix_params p = pakrashi();
+		p.vehicle_model = VBIX_VEHICLE_FORCE;
+		p.zeta = 0;
+		p.tmd_count = 0;
+		p.modes = 10;
+		double w1 = pow(M_PI / p.L, 2) * sqrt(p.E * p.I / (p.rho * p.A));
+		double alpha = alphas[a];
+		p.v0 = alpha * p.L * w1 / M_PI;
+		vbix_model *m = build(&p);
+		vbix_case_result r;
+		vbix_history h;
+		if (!m || simulate(m, 0, &r, &h))
+			continue;
+		double P = vbix_model_weight(m), W = M_PI * p.v0 / p.L, t_exit = vbix_model_kinematics(m)->t_exit;
+		int ct = vbix_history_col(&h, "t"), cw = vbix_history_col(&h, "bridge_disp");
+		double emax = 0, peak = 0;
+		for (size_t i = 0; i < h.nrows; i++) {
+			const double *row = h.data + i * h.ncols;
+			double t = row[ct];
+			if (t > t_exit)
+				break;
+			double w = 0;
+			for (int j = 1; j <= 10; j++) {
+				double wj = j * j * w1;
+				w += 2 * P * pow(p.L, 3) / (pow(M_PI, 4) * p.E * p.I) / (j * j * (j * j - alpha * alpha)) *
+				     sin(j * M_PI / 2) * (sin(j * W * t) - alpha / j * sin(wj * t));
+			}
+			emax = fmax(emax, fabs(row[cw] - w));
+			peak = fmax(peak, fabs(w));
+		}
+		CHECK_CLOSE(emax / peak, 0, 0, 1e-3, "Fryba series, speed parameter %.2f (v = %.1f m/s)", alpha, p.v0);
+		CHECK_CLOSE(r.passage.v[VBIX_BRIDGE_DISP], peak, 1e-3, 0, "Fryba peak, speed parameter %.2f", alpha);
+		vbix_history_free(&h);
+		vbix_model_free(m);
+	}
+}
+
+static void test_paper_orientation(void)
+{
+	vbix_params p = pakrashi();
+	vbix_model *m = build(&p);
+	vbix_run_result r;
+	vbix_error err;
+	if (!m || vbix_run(m, &r, NULL, NULL, &err))
+		return;
+	CHECK_CLOSE(vbix_model_static_deflection(m), 14.19e-3, 0, 0.006e-3, "static midspan deflection");
+	CHECK_CLOSE(r.no_tmd.passage.v[VBIX_BRIDGE_DISP], 14.06e-3, 1.5e-3, 0, "peak midspan deflection, passage");
+	CHECK_CLOSE(r.no_tmd.overall.v[VBIX_BODY_ACC], 0.420, 1.5e-3, 0, "peak body acceleration");
+	CHECK_CLOSE(r.no_tmd.overall.v[VBIX_WHEEL_ACC], 0.237, 1.5e-3, 0, "peak wheel acceleration");
+	CHECK_CLOSE(vbix_model_mode(m, 0)->f_hz, 1.3089, 0, 5e-5, "intact f1");
+	CHECK(r.has_tmd && r.control_overall.v[VBIX_BODY_ACC] > 0, "the TMD reduces the body acceleration");
+	vbix_model_free(m);
+}
+
+static void test_tiny_tmd(void)
+{
+	vbix_params p = pakrashi();
+	p.tmd_mu = 1e-9;
+	p.crack[0].depth = 0.2;
+	vbix_model *m = build(&p);
+	vbix_run_result r;
+	vbix_error err;
+	if (!m || vbix_run(m, &r, NULL, NULL, &err))
+		return;
+	CHECK(r.has_tmd, "a tiny TMD is still a TMD");
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		CHECK_CLOSE(r.tmd.overall.v[i], r.no_tmd.overall.v[i], 1e-6, 0, "tiny TMD leaves %s unchanged",
+			    vbix_peak_names[i]);
+	vbix_model_free(m);
+}
+
+/* Brake to a stop at 25 m; after a long free phase the beam rests in its
+ * static shape under the vehicle weight at 25 m. */
+static void test_braking_stop(void)
+{
+	vbix_params p = pakrashi();
+	double x_stop = 25;
+	p.acc = -p.v0 * p.v0 / (2 * x_stop);
+	p.t_free = 40;
+	p.tmd_count = 0;
+	vbix_model *m = build(&p);
+	vbix_case_result r;
+	vbix_history h;
+	if (!m || simulate(m, 0, &r, &h))
+		return;
+	const vbix_kinematics *k = vbix_model_kinematics(m);
+	CHECK(k->stopped && isnan(k->t_exit), "the vehicle stops on the span");
+	CHECK_CLOSE(k->x_end, x_stop, 1e-12, 0, "stop position");
+	CHECK_CLOSE(k->t_stop, p.v0 / -p.acc, 1e-12, 0, "stop time");
+	double P = vbix_model_weight(m), EI = p.E * p.I, Lb = p.L, b = Lb - x_stop, x = Lb / 2;
+	double w_mid = P * b * x * (Lb * Lb - b * b - x * x) / (6 * EI * Lb);
+	double w_load = P * x_stop * x_stop * b * b / (3 * EI * Lb);
+	const double *last = h.data + (h.nrows - 1) * h.ncols;
+	CHECK_CLOSE(last[vbix_history_col(&h, "bridge_disp")], w_mid, 2e-3, 0, "static midspan deflection after stop");
+	CHECK_CLOSE(last[vbix_history_col(&h, "body_disp")], w_load, 2e-3, 0, "body settles on the deflected beam");
+	CHECK_CLOSE(last[vbix_history_col(&h, "x_v")], x_stop, 1e-12, 0, "the vehicle stays where it stopped");
+	CHECK_CLOSE(last[vbix_history_col(&h, "contact_force")], P, 1e-4, 0, "contact force back to the weight");
+	vbix_history_free(&h);
+	vbix_model_free(m);
+}
+
+/* F_c = P + k_w (y_w - w_c) + c_w (...) must equal P - m_b y_b'' - m_w y_w''. */
+static void test_contact_force_identity(void)
+{
+	vbix_params p = pakrashi();
+	p.crack[0].depth = 0.3;
+	p.convective = 1;
+	p.acc = 1.5;
+	vbix_model *m = build(&p);
+	vbix_case_result r;
+	vbix_history h;
+	if (!m || simulate(m, 1, &r, &h))
+		return;
+	double P = vbix_model_weight(m), emax = 0;
+	int cf = vbix_history_col(&h, "contact_force"), cb = vbix_history_col(&h, "body_acc"),
+	    cw = vbix_history_col(&h, "wheel_acc"), cx = vbix_history_col(&h, "x_v");
+	for (size_t i = 1; i < h.nrows; i++) {
+		const double *row = h.data + i * h.ncols;
+		if (row[cx] > p.L)
+			break;
+		emax = fmax(emax, fabs(row[cf] - (P - p.mb * row[cb] - p.mw * row[cw])));
+	}
+	CHECK_CLOSE(emax / P, 0, 0, 1e-9, "contact force identity (accelerating, cracked, convective, TMD)");
+	vbix_history_free(&h);
+	vbix_model_free(m);
+}
+
+/* Peaks at the automatic step agree with half that step to 0.1 %. */
+static void test_default_dt_converged(void)
+{
+	struct {
+		double depth, acc, v0;
+		int convective, modes;
+	} cases[] = {{0, 0, 80 / 3.6, 0, 10}, {0.3, 2, 60 / 3.6, 1, 10}, {0.2, -1, 100 / 3.6, 1, 20}};
+	for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+		vbix_params p = pakrashi();
+		p.crack[0].depth = cases[c].depth;
+		p.acc = cases[c].acc;
+		p.v0 = cases[c].v0;
+		p.convective = cases[c].convective;
+		p.modes = cases[c].modes;
+		vbix_model *m = build(&p), *m2;
+		if (!m)
+			continue;
+		p.dt = vbix_model_dt(m) / 2;
+		m2 = build(&p);
+		vbix_run_result a, b;
+		vbix_error err;
+		if (m2 && !vbix_run(m, &a, NULL, NULL, &err) && !vbix_run(m2, &b, NULL, NULL, &err))
+			for (int i = 0; i < VBIX_NPEAK; i++) {
+				CHECK_CLOSE(a.no_tmd.overall.v[i], b.no_tmd.overall.v[i], 1e-3, 0,
+					    "case %zu: %s converged at the default dt (no TMD)", c, vbix_peak_names[i]);
+				CHECK_CLOSE(a.tmd.overall.v[i], b.tmd.overall.v[i], 1e-3, 0,
+					    "case %zu: %s converged at the default dt (TMD)", c, vbix_peak_names[i]);
+			}
+		vbix_model_free(m);
+		vbix_model_free(m2);
+	}
+}
+
+int main(void)
+{
+	test_sdof_convergence();
+	test_fryba();
+	test_paper_orientation();
+	test_tiny_tmd();
+	test_braking_stop();
+	test_contact_force_identity();
+	test_default_dt_converged();
+	return check_summary();
+}
