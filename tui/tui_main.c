@@ -1,12 +1,709 @@
-/* STUB: the curses explorer (issue 3). */
+/* `vbix tui`: the explorer's options and its one loop (poll the background
+ * sweep, redraw the plot when needed, draw, read a key with a timeout,
+ * act), the key actions, and exports. */
+#include <curses.h>
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
+#include "preset.h"
+#include "report.h"
+#include "ui.h"
 
+#define GP_TUI_TIMEOUT_MS 600 /* the UI must not hang on a slow gnuplot */
+#define GP_MAX_FAILURES 2
+
+static double now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static void say(tui_ui *u, int kind, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+static void say(tui_ui *u, int kind, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(u->msg, sizeof u->msg, fmt, ap);
+	va_end(ap);
+	u->msg_kind = kind;
+}
+
+/* The key under the cursor: a front parameter or one of the full list. */
+static const vbix_param_info *selected(tui_ui *u)
+{
+	if (!u->all)
+		return tui_front_param(u->sel);
+	const vbix_param_info *ents[256];
+	int n = ui_all_entries(u, ents, 256);
+	if (n == 0)
+		return NULL;
+	if (u->all_sel >= n)
+		u->all_sel = n - 1;
+	return ents[u->all_sel < 0 ? 0 : u->all_sel];
+}
+
+static void describe_selected(tui_ui *u)
+{
+	const vbix_param_info *e = selected(u);
+	if (!e)
+		return;
+	char range[128];
+	vbix_param_format_range(e, range, sizeof range);
+	say(u, UI_MSG_INFO, "%s: %s; allowed %s", e->key, e->desc, range);
+}
+
+/* ---- the plot ---- */
+
+static void gp_start(tui_ui *u)
+{
+	vbix_error err;
+	gp_close(u->gp);
+	u->gp = gp_open(&err);
+	u->gp_failures = 0;
+	if (u->gp) {
+		gp_set_timeout(u->gp, GP_TUI_TIMEOUT_MS);
+		u->gp_why[0] = '\0';
+	} else
+		snprintf(u->gp_why, sizeof u->gp_why, "%s", err.msg);
+}
+
+static const char *view_name(int v)
+{
+	return v == PLOT_VIEW_SPEED ? "control vs speed" : v == PLOT_VIEW_DETUNING ? "detuning vs CDR" : "time";
+}
+
+/* Renders the plot pane's text: gnuplot's dumb terminal sized to the pane,
+ * or the built-in plot when gnuplot is missing or failing. */
+static void update_plot(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.pane[TUI_PANE_PLOT];
+	u->plot_dirty = 0;
+	u->plot_busy = 0;
+	free(u->plot_text);
+	u->plot_text = NULL;
+	tui_app *a = u->app;
+	if (a->view == PLOT_VIEW_TIME)
+		snprintf(u->plot_title, sizeof u->plot_title, "Plot %d/%d %s", a->quant + 1, plot_quantity_count(),
+			 plot_quantity_label(a->quant));
+	else
+		snprintf(u->plot_title, sizeof u->plot_title, "Plot: %s", view_name(a->view));
+	if (r->h < 3 || r->w < 22 || u->lay.too_small)
+		return;
+	int w = r->w - (r->x > 0 ? 1 : 0), h = r->h - 1;
+	plot_spec spec;
+	double progress;
+	char why[200];
+	int rc = tui_app_plot(a, &spec, &progress, why, sizeof why);
+	char buf[256];
+	if (rc == 0) {
+		u->plot_busy = 1;
+		u->plot_dirty = 1; /* keep the progress moving */
+		snprintf(buf, sizeof buf, "\n\n  computing the sweep ... %3.0f%%\n\n  (Esc cancels)\n", 100 * progress);
+		u->plot_text = strdup(buf);
+		return;
+	}
+	if (rc < 0) {
+		snprintf(buf, sizeof buf, "\n\n  %s\n", why);
+		u->plot_text = strdup(buf);
+		return;
+	}
+	spec.title[0] = '\0'; /* the pane title says it, with the unit */
+	if (a->view == PLOT_VIEW_TIME) {
+		char q[24];
+		snprintf(q, sizeof q, " %d/%d", a->quant + 1, plot_quantity_count());
+		snprintf(u->plot_title, sizeof u->plot_title, "Plot%s %s", q, spec.ylabel);
+	} else
+		snprintf(u->plot_title, sizeof u->plot_title, "Plot: %s", view_name(a->view));
+	if (u->gp && u->gp_failures < GP_MAX_FAILURES) {
+		vbix_error err;
+		char *text = NULL;
+		if (gp_render_dumb(u->gp, &spec, w, h, &text, &err) == 0) {
+			u->gp_failures = 0;
+			u->plot_text = text;
+			return;
+		}
+		u->gp_failures++;
+		if (u->gp_failures >= GP_MAX_FAILURES)
+			snprintf(u->gp_why, sizeof u->gp_why, "%.300s; built-in plot (g retries)", err.msg);
+		say(u, UI_MSG_ERROR, "%s", err.msg);
+	}
+	u->plot_text = tui_cplot(&spec, w, h);
+	if (u->gp_why[0] && !u->msg[0])
+		say(u, UI_MSG_INFO, "built-in plot: %s", u->gp_why);
+}
+
+/* ---- exports ---- */
+
+static int next_name(char *path, size_t size, const char *stem, const char *ext)
+{
+	for (int i = 1; i < 1000; i++) {
+		snprintf(path, size, "vbix-%s-%03d.%s", stem, i, ext);
+		if (access(path, F_OK) != 0)
+			return 0;
+	}
+	return -1;
+}
+
+static void export_plot(tui_ui *u, const char *ext)
+{
+	tui_app *a = u->app;
+	plot_spec spec;
+	double progress;
+	char why[200];
+	int rc = tui_app_plot(a, &spec, &progress, why, sizeof why);
+	if (rc == 0) {
+		say(u, UI_MSG_ERROR, "the sweep is still computing: export when it is drawn");
+		return;
+	}
+	if (rc < 0) {
+		say(u, UI_MSG_ERROR, "nothing to export: %s", why);
+		return;
+	}
+	if (!u->gp) {
+		gp_start(u);
+		if (!u->gp) {
+			say(u, UI_MSG_ERROR, "cannot export %s: %s", ext, u->gp_why);
+			return;
+		}
+	}
+	const vbix_params *p = &a->params;
+	char title[sizeof spec.title + 200];
+	snprintf(title, sizeof title, "%.60s - %.30s, CDR %.3g at %.4g m, %.4g km/h, a %.3g m/s2, mu %.3g", spec.title,
+		 a->preset[0] ? a->preset : "case", p->crack[0].depth, p->crack[0].x, p->v0 * 3.6, p->acc, p->tmd_mu);
+	snprintf(spec.title, sizeof spec.title, "%.127s", title);
+	const char *stem = a->view == PLOT_VIEW_TIME ? plot_quantity_name(a->quant)
+			   : a->view == PLOT_VIEW_SPEED ? "speed_sweep"
+							: "detuning";
+	char path[256];
+	if (next_name(path, sizeof path, stem, ext)) {
+		say(u, UI_MSG_ERROR, "no free file name for vbix-%s-NNN.%s", stem, ext);
+		return;
+	}
+	gp_set_timeout(u->gp, 10000);
+	vbix_error err;
+	if (gp_render_file(u->gp, &spec, path, 1000, 600, &err)) {
+		say(u, UI_MSG_ERROR, "export failed: %s", err.msg);
+		remove(path);
+	} else
+		say(u, UI_MSG_INFO, "wrote %s", path);
+	gp_set_timeout(u->gp, GP_TUI_TIMEOUT_MS);
+}
+
+static void export_csv(tui_ui *u)
+{
+	char path[256];
+	if (next_name(path, sizeof path, "run", "csv")) {
+		say(u, UI_MSG_ERROR, "no free file name for vbix-run-NNN.csv");
+		return;
+	}
+	FILE *f = fopen(path, "w");
+	if (!f) {
+		say(u, UI_MSG_ERROR, "cannot write %s: %s", path, strerror(errno));
+		return;
+	}
+	tui_app *a = u->app;
+	report_history(f, &a->hist_no, a->res.has_tmd ? &a->hist_tmd : NULL, ',');
+	if (fclose(f) != 0)
+		say(u, UI_MSG_ERROR, "cannot write %s: %s", path, strerror(errno));
+	else
+		say(u, UI_MSG_INFO, "wrote %s (%zu rows)", path, a->hist_no.nrows);
+}
+
+/* ---- changes ---- */
+
+static void changed(tui_ui *u, const char *what)
+{
+	u->plot_dirty = 1;
+	say(u, UI_MSG_INFO, "%s  (recomputed in %.1f ms)", what, u->app->recompute_ms);
+	const char *w = vbix_model_warning(u->app->model);
+	if (w && w[0])
+		say(u, UI_MSG_INFO, "%s; note: %s", what, w);
+}
+
+static void step_selected(tui_ui *u, int dir, int big)
+{
+	const vbix_param_info *e = selected(u);
+	if (!e)
+		return;
+	int steps = dir * (u->count ? u->count : 1);
+	u->count = 0;
+	vbix_error err;
+	if (tui_app_step(u->app, e->key, steps, big, &err)) {
+		say(u, UI_MSG_ERROR, "%s", err.msg);
+		return;
+	}
+	char val[96], what[160];
+	tui_fmt_param(&u->app->params, vbix_model_params(u->app->model), e, val, sizeof val);
+	snprintf(what, sizeof what, "%s = %s", e->key, val);
+	changed(u, what);
+}
+
+static void finish_input(tui_ui *u)
+{
+	u->input = 0;
+	curs_set(0);
+	char *t = u->input_buf;
+	while (*t == ' ')
+		t++;
+	if (!*t) {
+		say(u, UI_MSG_INFO, "no value typed: %s unchanged", u->input_key);
+		return;
+	}
+	vbix_error err;
+	if (tui_app_set(u->app, u->input_key, t, &err)) {
+		say(u, UI_MSG_ERROR, "refused: %s (old value kept)", err.msg);
+		return;
+	}
+	const vbix_param_info *e = vbix_param_find(u->input_key);
+	char val[96], what[160];
+	tui_fmt_param(&u->app->params, vbix_model_params(u->app->model), e, val, sizeof val);
+	snprintf(what, sizeof what, "%s = %s", u->input_key, val);
+	changed(u, what);
+}
+
+static void input_key(tui_ui *u, int ch)
+{
+	size_t len = strlen(u->input_buf);
+	if (ch == 27) {
+		u->input = 0;
+		curs_set(0);
+		say(u, UI_MSG_INFO, "cancelled");
+	} else if (ch == '\n' || ch == '\r' || ch == KEY_ENTER)
+		finish_input(u);
+	else if (ch == KEY_BACKSPACE || ch == 127 || ch == 8) {
+		if (len)
+			u->input_buf[len - 1] = '\0';
+	} else if (ch == 21) /* Ctrl-U */
+		u->input_buf[0] = '\0';
+	else if (ch >= 32 && ch < 127 && len + 1 < sizeof u->input_buf) {
+		u->input_buf[len] = (char)ch;
+		u->input_buf[len + 1] = '\0';
+	}
+}
+
+static void load_presets(tui_ui *u)
+{
+	u->npresets = preset_list(u->presets, UI_MAX_PRESETS);
+	u->preset_sel = 0;
+	for (int i = 0; i < u->npresets; i++)
+		if (!strcmp(u->presets[i], u->app->preset))
+			u->preset_sel = i;
+}
+
+static void presets_key(tui_ui *u, int ch)
+{
+	enum tui_action act = tui_key_action(ch);
+	if (act == TUI_A_UP && u->preset_sel > 0)
+		u->preset_sel--;
+	else if (act == TUI_A_DOWN && u->preset_sel + 1 < u->npresets)
+		u->preset_sel++;
+	else if (act == TUI_A_CANCEL || act == TUI_A_QUIT || act == TUI_A_PRESETS)
+		u->overlay = UI_NONE;
+	else if (act == TUI_A_ENTER && u->npresets > 0) {
+		u->overlay = UI_NONE;
+		vbix_params p;
+		vbix_error err;
+		const char *name = u->presets[u->preset_sel];
+		if (preset_load(name, &p, &err) || tui_app_replace(u->app, &p, &err)) {
+			say(u, UI_MSG_ERROR, "preset %s: %s", name, err.msg);
+			return;
+		}
+		u->app->preset_params = p;
+		snprintf(u->app->preset, sizeof u->app->preset, "%s", name);
+		char what[128];
+		snprintf(what, sizeof what, "loaded preset %s (u undoes)", name);
+		changed(u, what);
+	}
+}
+
+static void next_pane(tui_ui *u, int dir)
+{
+	for (int i = 0; i < TUI_NPANES; i++) {
+		u->focus = (u->focus + dir + TUI_NPANES) % TUI_NPANES;
+		if (u->lay.pane[u->focus].h > 0)
+			break;
+	}
+}
+
+static void relayout(tui_ui *u)
+{
+	getmaxyx(stdscr, u->lines, u->cols);
+	tui_layout_compute(u->cols, u->lines, u->all, u->zoom, &u->lay);
+	if (u->lay.pane[u->focus].h == 0)
+		next_pane(u, 1);
+	u->plot_dirty = 1;
+}
+
+/* Handles one key; returns 1 to quit. */
+static int handle_key(tui_ui *u, int ch)
+{
+	if (ch == KEY_RESIZE) {
+		relayout(u);
+		return 0;
+	}
+	if (u->input) {
+		input_key(u, ch);
+		return 0;
+	}
+	if (u->overlay == UI_HELP) {
+		u->overlay = UI_NONE;
+		return 0;
+	}
+	if (u->overlay == UI_PRESETS) {
+		presets_key(u, ch);
+		return 0;
+	}
+	if (u->lay.too_small) {
+		enum tui_action a = tui_key_action(ch);
+		return a == TUI_A_QUIT;
+	}
+	if ((ch >= '1' && ch <= '9') || (ch == '0' && u->count > 0)) {
+		u->count = u->count * 10 + (ch - '0');
+		if (u->count > 999)
+			u->count = 999;
+		return 0;
+	}
+	tui_app *a = u->app;
+	enum tui_action act = tui_key_action(ch);
+	int in_plot = u->focus == TUI_PANE_PLOT;
+	int in_results = u->focus == TUI_PANE_RESULTS;
+	vbix_error err;
+	switch (act) {
+	case TUI_A_QUIT:
+		return 1;
+	case TUI_A_HELP:
+		u->overlay = UI_HELP;
+		break;
+	case TUI_A_NEXT_PANE:
+		next_pane(u, 1);
+		break;
+	case TUI_A_PREV_PANE:
+		next_pane(u, -1);
+		break;
+	case TUI_A_REDRAW:
+		clearok(curscr, TRUE);
+		relayout(u);
+		break;
+	case TUI_A_UP:
+	case TUI_A_DOWN: {
+		int d = act == TUI_A_UP ? -1 : 1;
+		if (in_plot) {
+			a->view = PLOT_VIEW_TIME;
+			a->quant = (a->quant + d + plot_quantity_count()) % plot_quantity_count();
+			u->plot_dirty = 1;
+		} else if (in_results) {
+			u->results_top += d;
+			if (u->results_top < 0)
+				u->results_top = 0;
+		} else if (u->all) {
+			u->all_sel += d;
+			if (u->all_sel < 0)
+				u->all_sel = 0;
+			describe_selected(u);
+		} else {
+			u->sel = (u->sel + d + TUI_NFRONT) % TUI_NFRONT;
+			describe_selected(u);
+		}
+		break;
+	}
+	case TUI_A_PGUP:
+	case TUI_A_PGDN:
+		if (u->all) {
+			int page = u->lay.pane[TUI_PANE_PARAMS].h - 2;
+			u->all_sel += act == TUI_A_PGUP ? -page : page;
+			if (u->all_sel < 0)
+				u->all_sel = 0;
+			describe_selected(u);
+		}
+		break;
+	case TUI_A_INC:
+	case TUI_A_DEC:
+	case TUI_A_INC_BIG:
+	case TUI_A_DEC_BIG: {
+		int d = act == TUI_A_INC || act == TUI_A_INC_BIG ? 1 : -1;
+		if (in_plot) {
+			a->view = PLOT_VIEW_TIME;
+			int n = plot_quantity_count();
+			a->quant = ((a->quant + d * (u->count ? u->count : 1)) % n + n) % n;
+			u->count = 0;
+			u->plot_dirty = 1;
+		} else
+			step_selected(u, d, act == TUI_A_INC_BIG || act == TUI_A_DEC_BIG);
+		break;
+	}
+	case TUI_A_ENTER: {
+		const vbix_param_info *e = selected(u);
+		if (!e)
+			break;
+		u->input = 1;
+		snprintf(u->input_key, sizeof u->input_key, "%s", e->key);
+		u->input_buf[0] = '\0';
+		break;
+	}
+	case TUI_A_ALL_PARAMS:
+		u->all = !u->all;
+		u->focus = TUI_PANE_PARAMS;
+		if (u->all) {
+			const vbix_param_info *ents[256];
+			int n = ui_all_entries(u, ents, 256);
+			const vbix_param_info *cur = tui_front_param(u->sel);
+			for (int i = 0; i < n; i++)
+				if (ents[i] == cur)
+					u->all_sel = i;
+		}
+		relayout(u);
+		describe_selected(u);
+		break;
+	case TUI_A_NEXT_QUANT:
+	case TUI_A_PREV_QUANT: {
+		int n = plot_quantity_count();
+		int d = (act == TUI_A_NEXT_QUANT ? 1 : -1) * (u->count ? u->count : 1);
+		u->count = 0;
+		if (a->view != PLOT_VIEW_TIME)
+			a->view = PLOT_VIEW_TIME;
+		else
+			a->quant = ((a->quant + d) % n + n) % n;
+		u->plot_dirty = 1;
+		break;
+	}
+	case TUI_A_VIEW:
+		a->view = (a->view + 1) % PLOT_NVIEWS;
+		u->plot_dirty = 1;
+		say(u, UI_MSG_INFO, "view: %s", view_name(a->view));
+		break;
+	case TUI_A_EXPORT_PNG:
+		export_plot(u, "png");
+		break;
+	case TUI_A_EXPORT_SVG:
+		export_plot(u, "svg");
+		break;
+	case TUI_A_EXPORT_PDF:
+		export_plot(u, "pdf");
+		break;
+	case TUI_A_EXPORT_CSV:
+		export_csv(u);
+		break;
+	case TUI_A_PRESETS:
+		load_presets(u);
+		u->overlay = UI_PRESETS;
+		break;
+	case TUI_A_RESET:
+		if (tui_app_replace(a, &a->preset_params, &err))
+			say(u, UI_MSG_ERROR, "%s", err.msg);
+		else
+			changed(u, "reset to the preset (u undoes)");
+		break;
+	case TUI_A_UNDO:
+		if (tui_app_undo(a, &err))
+			say(u, UI_MSG_ERROR, "%s", err.msg);
+		else
+			changed(u, "undone");
+		break;
+	case TUI_A_GNUPLOT:
+		gp_start(u);
+		u->plot_dirty = 1;
+		if (u->gp)
+			say(u, UI_MSG_INFO, "gnuplot (re)started");
+		else
+			say(u, UI_MSG_ERROR, "%s", u->gp_why);
+		break;
+	case TUI_A_ZOOM:
+		u->zoom = u->zoom >= 0 ? -1 : u->focus;
+		relayout(u);
+		break;
+	case TUI_A_SCENARIO:
+		say(u, UI_MSG_ERROR, "scenarios: not available in this build yet (run them with vbix script)");
+		break;
+	case TUI_A_CANCEL:
+		u->count = 0;
+		if (a->job_view >= 0) {
+			tui_job_cancel(&a->job);
+			a->job_view = -1;
+			a->view = PLOT_VIEW_TIME;
+			u->plot_dirty = 1;
+			say(u, UI_MSG_INFO, "sweep cancelled");
+		} else if (u->zoom >= 0) {
+			u->zoom = -1;
+			relayout(u);
+		} else if (u->all) {
+			u->all = 0;
+			relayout(u);
+		}
+		break;
+	default:
+		if (ch != ERR)
+			say(u, UI_MSG_INFO, "key not bound: press ? for help");
+		break;
+	}
+	return 0;
+}
+
+/* ---- options and the loop ---- */
+
+static void tui_usage(FILE *f)
+{
+	fprintf(f, "usage: vbix tui [PRESET] [--set KEY=VALUE]... [--no-color] [--ascii] [--max-frames N]\n"
+		   "                [--debug-timing]\n"
+		   "The explorer: change the crack, the vehicle and the TMD and see the bridge and\n"
+		   "vehicle responses with and without the TMD at once. Press ? inside for the keys.\n"
+		   "  --no-color      no colours (NO_COLOR is honoured too)\n"
+		   "  --ascii         plain ASCII, no line drawing characters\n"
+		   "  --max-frames N  exit after N frames (for automated smoke runs)\n"
+		   "  --debug-timing  show the key-to-screen time; print a summary on exit\n");
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+static void print_timing(const tui_ui *u)
+{
+	if (u->nlat == 0) {
+		fprintf(stderr, "vbix tui: no key presses timed\n");
+		return;
+	}
+	double s[UI_MAX_LAT];
+	memcpy(s, u->lat, (size_t)u->nlat * sizeof s[0]);
+	qsort(s, (size_t)u->nlat, sizeof s[0], cmp_double);
+	double sum = 0;
+	for (int i = 0; i < u->nlat; i++)
+		sum += s[i];
+	fprintf(stderr, "vbix tui: key-to-screen over %d keys: median %.2f ms, mean %.2f ms, p90 %.2f ms, max %.2f ms\n",
+		u->nlat, s[u->nlat / 2], sum / u->nlat, s[(int)(u->nlat * 0.9)], s[u->nlat - 1]);
+}
+
+static int run_loop(tui_ui *u, long max_frames)
+{
+	long frames = 0;
+	double key_t0 = 0;
+	relayout(u);
+	for (;;) {
+		if (screen_pending_signal())
+			return 0;
+		if (tui_app_poll(u->app))
+			u->plot_dirty = 1;
+		if (u->plot_dirty)
+			update_plot(u);
+		ui_draw(u);
+		refresh();
+		if (key_t0 > 0) {
+			u->last_lat = now_ms() - key_t0;
+			if (u->nlat < UI_MAX_LAT)
+				u->lat[u->nlat++] = u->last_lat;
+			key_t0 = 0;
+		}
+		if (max_frames > 0 && ++frames >= max_frames)
+			return 0;
+		timeout(u->plot_busy ? 50 : 250);
+		int ch = getch();
+		if (ch == ERR)
+			continue;
+		key_t0 = now_ms();
+		if (u->msg_kind == UI_MSG_ERROR || !u->input)
+			u->msg[0] = '\0';
+		if (handle_key(u, ch))
+			return 0;
+		/* take keys already typed before drawing again (key repeat) */
+		timeout(0);
+		for (int n = 0; n < 64 && (ch = getch()) != ERR; n++)
+			if (handle_key(u, ch))
+				return 0;
+	}
+}
+
+/* vbix tui [PRESET] [--set K=V]... [options]. */
 int cmd_tui(int argc, char **argv)
 {
-	(void)argc;
-	(void)argv;
-	fprintf(stderr, "vbix tui: not implemented yet\n");
-	return VBIX_EXIT_USAGE;
+	for (int i = 0; i < argc; i++)
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			tui_usage(stdout);
+			return VBIX_EXIT_OK;
+		}
+	cli_case c;
+	char **rest = calloc((size_t)argc + 1, sizeof *rest);
+	int nrest = 0;
+	if (!rest)
+		return VBIX_EXIT_NUMERIC;
+	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
+	if (rc) {
+		free(rest);
+		return rc;
+	}
+	screen_opts so = {0};
+	long max_frames = 0;
+	int debug_timing = 0;
+	for (int i = 0; i < nrest; i++) {
+		if (!strcmp(rest[i], "--no-color"))
+			so.no_color = 1;
+		else if (!strcmp(rest[i], "--ascii"))
+			so.ascii = 1;
+		else if (!strcmp(rest[i], "--debug-timing"))
+			debug_timing = 1;
+		else if (!strcmp(rest[i], "--max-frames") && i + 1 < nrest) {
+			char *end;
+			max_frames = strtol(rest[++i], &end, 10);
+			if (*end || max_frames <= 0) {
+				fprintf(stderr, "vbix tui: --max-frames wants a positive number, not '%s'\n", rest[i]);
+				free(rest);
+				return VBIX_EXIT_USAGE;
+			}
+		} else {
+			fprintf(stderr, "vbix tui: unknown argument '%s' (try vbix tui --help)\n", rest[i]);
+			free(rest);
+			return VBIX_EXIT_USAGE;
+		}
+	}
+	free(rest);
+	tui_app *app = calloc(1, sizeof *app);
+	tui_ui *u = calloc(1, sizeof *u);
+	if (!app || !u) {
+		free(app);
+		free(u);
+		fprintf(stderr, "vbix tui: out of memory\n");
+		return VBIX_EXIT_NUMERIC;
+	}
+	vbix_error err;
+	if (tui_app_init(app, &c.params, c.preset ? c.preset : VBIX_DEFAULT_PRESET, &err)) {
+		fprintf(stderr, "vbix tui: %s\n", err.msg);
+		tui_app_free(app);
+		free(app);
+		free(u);
+		return cli_exit_for(err.code);
+	}
+	u->app = app;
+	u->zoom = -1;
+	u->debug_timing = debug_timing;
+	char msg[256];
+	if (screen_begin(&so, &u->caps, msg, sizeof msg)) {
+		fprintf(stderr, "vbix tui: %s\n", msg);
+		tui_app_free(app);
+		free(app);
+		free(u);
+		return VBIX_EXIT_USAGE;
+	}
+	gp_start(u);
+	say(u, UI_MSG_INFO, "%s", u->gp ? "Up/Down choose a parameter, +/- change it, ? for help, q quits"
+					 : "no gnuplot: built-in plot (apt-get install gnuplot-nox for better plots)");
+	u->plot_dirty = 1;
+	run_loop(u, max_frames);
+	int sig = screen_pending_signal();
+	screen_end();
+	gp_close(u->gp);
+	free(u->plot_text);
+	tui_app_free(app);
+	if (debug_timing)
+		print_timing(u);
+	free(app);
+	free(u);
+	return sig ? 128 + sig : VBIX_EXIT_OK;
 }

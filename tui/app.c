@@ -1,0 +1,230 @@
+/* The explorer's state without the terminal: the current case and its
+ * undo history, synchronous recompute of the run (a few ms), the plot of
+ * the current view, and the background sweeps behind the sweep views. A
+ * change that the registry or the model refuses leaves the old case. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "tui.h"
+
+static const char *const front_keys[TUI_NFRONT] = {"crack.depth", "crack.x", "vehicle.v0", "vehicle.a", "tmd.mu"};
+
+/* The front parameters in display order. */
+const vbix_param_info *tui_front_param(int i)
+{
+	return i >= 0 && i < TUI_NFRONT ? vbix_param_find(front_keys[i]) : NULL;
+}
+
+static double now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+/* Builds and runs p; on success replaces the app's model and results. */
+static int recompute(tui_app *a, const vbix_params *p, vbix_error *err)
+{
+	double t0 = now_ms();
+	vbix_model *m = NULL;
+	if (vbix_model_new(p, &m, err))
+		return err->code;
+	vbix_run_result r;
+	vbix_history hn, ht;
+	memset(&hn, 0, sizeof hn);
+	memset(&ht, 0, sizeof ht);
+	if (vbix_run(m, &r, &hn, &ht, err)) {
+		vbix_history_free(&hn);
+		vbix_history_free(&ht);
+		vbix_model_free(m);
+		return err->code;
+	}
+	vbix_model_free(a->model);
+	vbix_history_free(&a->hist_no);
+	vbix_history_free(&a->hist_tmd);
+	a->model = m;
+	a->res = r;
+	a->hist_no = hn;
+	a->hist_tmd = ht;
+	a->params = *p;
+	a->serial++;
+	a->recompute_ms = now_ms() - t0;
+	return 0;
+}
+
+/* Starts the app on p (see tui.h). */
+int tui_app_init(tui_app *a, const vbix_params *p, const char *preset, vbix_error *err)
+{
+	memset(a, 0, sizeof *a);
+	a->job_view = -1;
+	for (int v = 0; v < PLOT_NVIEWS; v++)
+		a->sweep_serial[v] = -1;
+	snprintf(a->preset, sizeof a->preset, "%s", preset ? preset : "");
+	a->preset_params = *p;
+	a->quant = 0;
+	a->view = PLOT_VIEW_TIME;
+	return recompute(a, p, err);
+}
+
+/* Releases everything. */
+void tui_app_free(tui_app *a)
+{
+	tui_job_cancel(&a->job);
+	for (int v = 0; v < PLOT_NVIEWS; v++)
+		plot_sweep_data_free(&a->sweep_data[v]);
+	vbix_history_free(&a->hist_no);
+	vbix_history_free(&a->hist_tmd);
+	vbix_model_free(a->model);
+	a->model = NULL;
+}
+
+static void push_undo(tui_app *a, const vbix_params *old)
+{
+	if (a->nundo == TUI_UNDO_MAX) {
+		memmove(a->undo, a->undo + 1, (TUI_UNDO_MAX - 1) * sizeof a->undo[0]);
+		a->nundo--;
+	}
+	a->undo[a->nundo++] = *old;
+}
+
+/* Replaces the whole case (see tui.h). */
+int tui_app_replace(tui_app *a, const vbix_params *p, vbix_error *err)
+{
+	vbix_params old = a->params;
+	if (recompute(a, p, err))
+		return err->code;
+	push_undo(a, &old);
+	return 0;
+}
+
+/* Sets key to text (see tui.h). */
+int tui_app_set(tui_app *a, const char *key, const char *text, vbix_error *err)
+{
+	const vbix_param_info *e = vbix_param_find(key);
+	if (!e)
+		return vbix_fail(err, VBIX_EINPUT, "unknown parameter %s", key);
+	vbix_params p = a->params;
+	/* a speed typed without a unit is in the unit it is shown in (km/h) */
+	char buf[128];
+	double scale;
+	const char *unit = tui_display_unit(e, &scale);
+	if (scale != 1.0) {
+		char *end;
+		strtod(text, &end);
+		while (*end == ' ')
+			end++;
+		if (end != text && *end == '\0') {
+			snprintf(buf, sizeof buf, "%s%s", text, unit);
+			text = buf;
+		}
+	}
+	if (vbix_param_set(&p, key, text, err))
+		return err->code;
+	return tui_app_replace(a, &p, err);
+}
+
+/* Steps key by steps (see tui.h). */
+int tui_app_step(tui_app *a, const char *key, int steps, int big, vbix_error *err)
+{
+	const vbix_param_info *e = vbix_param_find(key);
+	if (!e)
+		return vbix_fail(err, VBIX_EINPUT, "unknown parameter %s", key);
+	double cur;
+	if (vbix_param_get(&a->params, key, &cur, err))
+		return err->code;
+	if (isnan(cur) && a->model && vbix_param_get(vbix_model_params(a->model), key, &cur, err))
+		return err->code;
+	double v;
+	if (tui_step_value(e, &a->params, cur, steps, big, &v))
+		return vbix_fail(err, VBIX_EINPUT, "%s cannot be stepped: press Enter to type a value", key);
+	if (v == cur && e->type != VBIX_PT_BOOL) {
+		char range[96];
+		vbix_param_format_range(e, range, sizeof range);
+		return vbix_fail(err, VBIX_EINPUT, "%s is at its limit (allowed %s)", key, range);
+	}
+	vbix_params p = a->params;
+	if (e->type == VBIX_PT_ENUM_OR_REAL) {
+		/* a rule name, not the number form */
+		if (vbix_param_set(&p, key, vbix_tmd_damping_names[(int)v], err))
+			return err->code;
+	} else if (vbix_param_set_number(&p, key, v, err))
+		return err->code;
+	return tui_app_replace(a, &p, err);
+}
+
+/* Undoes the last change (see tui.h). */
+int tui_app_undo(tui_app *a, vbix_error *err)
+{
+	if (a->nundo == 0) {
+		vbix_fail(err, VBIX_EINPUT, "nothing to undo");
+		return -1;
+	}
+	vbix_params p = a->undo[a->nundo - 1];
+	if (recompute(a, &p, err))
+		return -1;
+	a->nundo--;
+	return 0;
+}
+
+/* Polls the background sweep; 1 when new results arrived. */
+int tui_app_poll(tui_app *a)
+{
+	if (a->job_view < 0 || !tui_job_poll(&a->job))
+		return 0;
+	int v = a->job_view;
+	plot_sweep_data_free(&a->sweep_data[v]);
+	a->sweep_failed[v] = 0;
+	if (a->job.rc == 0 && a->job.nrows > 0)
+		plot_sweep_spec(v, &a->job.base, a->job.rows, a->job.nrows, &a->sweep_data[v], &a->sweep_spec[v]);
+	else
+		a->sweep_failed[v] = 1;
+	a->sweep_serial[v] = a->job_serial;
+	tui_job_clear(&a->job);
+	a->job_view = -1;
+	return 1;
+}
+
+/* Builds the plot of the current view (see tui.h). */
+int tui_app_plot(tui_app *a, plot_spec *spec, double *progress, char *why, size_t why_size)
+{
+	*progress = 0;
+	why[0] = '\0';
+	if (a->view == PLOT_VIEW_TIME) {
+		if (plot_history_spec(spec, a->quant, &a->hist_no, a->res.has_tmd ? &a->hist_tmd : NULL) == 0) {
+			snprintf(why, why_size, "no %s in this case (no TMD: tmd.mu = 0)", plot_quantity_label(a->quant));
+			return -1;
+		}
+		return 1;
+	}
+	int v = a->view;
+	if (a->sweep_serial[v] == a->serial) {
+		if (a->sweep_failed[v]) {
+			snprintf(why, why_size, "the sweep failed");
+			return -1;
+		}
+		if (a->sweep_data[v].n == 0) {
+			snprintf(why, why_size, "the sweep gave no points");
+			return -1;
+		}
+		*spec = a->sweep_spec[v]; /* its series point into sweep_data[v] */
+		return 1;
+	}
+	/* start (or restart) the sweep for the current case */
+	if (a->job_view != v || a->job_serial != a->serial) {
+		tui_job_cancel(&a->job);
+		a->job_view = -1;
+		vbix_error err;
+		if (tui_job_start(&a->job, v, &a->params, &err)) {
+			snprintf(why, why_size, "%s", err.msg);
+			return -1;
+		}
+		a->job_view = v;
+		a->job_serial = a->serial;
+	}
+	size_t total = atomic_load(&a->job.total), done = atomic_load(&a->job.done);
+	*progress = total ? (double)done / (double)total : 0;
+	return 0;
+}

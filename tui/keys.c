@@ -1,0 +1,102 @@
+/* The key table: every key, its action, its label in the bottom bar and its
+ * line in the help overlay, in one place (vi keys and arrows map to the
+ * same actions). */
+#include <curses.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+
+#define CTRL(c) ((c)&0x1f)
+
+static const tui_key keys[] = {
+	{{'?', KEY_F(1), 0}, "? F1", TUI_A_HELP, "Help", "this help (any key closes it)"},
+	{{KEY_UP, 'k', 0}, "Up k", TUI_A_UP, NULL, "select the previous parameter (scroll in other panes)"},
+	{{KEY_DOWN, 'j', 0}, "Down j", TUI_A_DOWN, NULL, "select the next parameter"},
+	{{KEY_PPAGE, 0}, "PgUp", TUI_A_PGUP, NULL, "page up in the parameter list"},
+	{{KEY_NPAGE, 0}, "PgDn", TUI_A_PGDN, NULL, "page down in the parameter list"},
+	{{'+', '=', KEY_RIGHT, 'l'}, "+ Right l", TUI_A_INC, "Change", "increase the value (next choice); a count before it repeats: 5+"},
+	{{'-', KEY_LEFT, 'h', 0}, "- Left h", TUI_A_DEC, NULL, "decrease the value (previous choice)"},
+	{{'>', KEY_SRIGHT, ']', 0}, "> S-Right", TUI_A_INC_BIG, NULL, "increase in big steps"},
+	{{'<', KEY_SLEFT, '[', 0}, "< S-Left", TUI_A_DEC_BIG, NULL, "decrease in big steps"},
+	{{'\n', '\r', KEY_ENTER, 0}, "Enter", TUI_A_ENTER, "Set", "type an exact value (units accepted: 90km/h, 0.4L, 3%; Esc cancels)"},
+	{{'a', KEY_F(3), 0}, "a F3", TUI_A_ALL_PARAMS, "AllPar", "all parameters / back to the front ones"},
+	{{'n', KEY_F(5), 0}, "n F5", TUI_A_NEXT_QUANT, "Plot", "plot the next quantity (N: previous)"},
+	{{'N', 0}, "N", TUI_A_PREV_QUANT, NULL, "plot the previous quantity"},
+	{{'v', KEY_F(4), 0}, "v F4", TUI_A_VIEW, "View", "view: time history, control vs speed, detuning vs crack depth"},
+	{{'P', 0}, "P", TUI_A_EXPORT_PNG, "PNG", "export the plot to PNG (vbix-*.png in the current directory)"},
+	{{'S', 0}, "S", TUI_A_EXPORT_SVG, NULL, "export the plot to SVG"},
+	{{'D', 0}, "D", TUI_A_EXPORT_PDF, NULL, "export the plot to PDF"},
+	{{'C', 0}, "C", TUI_A_EXPORT_CSV, "CSV", "export the run's time histories to CSV"},
+	{{'p', KEY_F(2), 0}, "p F2", TUI_A_PRESETS, "Preset", "presets menu"},
+	{{'o', 0}, "o", TUI_A_SCENARIO, NULL, "open a Lua scenario (when built with scenarios)"},
+	{{'r', 0}, "r", TUI_A_RESET, "Reset", "reset to the preset"},
+	{{'u', KEY_F(6), 0}, "u F6", TUI_A_UNDO, "Undo", "undo the last change"},
+	{{'z', 0}, "z", TUI_A_ZOOM, NULL, "zoom the current pane / back"},
+	{{'g', 0}, "g", TUI_A_GNUPLOT, NULL, "restart gnuplot (after installing it, or if it hung)"},
+	{{'\t', 0}, "Tab", TUI_A_NEXT_PANE, "Pane", "next pane (Shift-Tab: previous)"},
+	{{KEY_BTAB, 0}, "S-Tab", TUI_A_PREV_PANE, NULL, "previous pane"},
+	{{CTRL('l'), 0}, "Ctrl-L", TUI_A_REDRAW, NULL, "redraw the screen"},
+	{{27, 0}, "Esc", TUI_A_CANCEL, NULL, "close a menu, cancel typing or a running sweep"},
+	{{'q', KEY_F(10), 0}, "q F10", TUI_A_QUIT, "Quit", "quit (Ctrl-C too)"},
+};
+
+/* The key table, in help order. */
+const tui_key *tui_keys(size_t *n)
+{
+	*n = sizeof keys / sizeof keys[0];
+	return keys;
+}
+
+/* The action bound to key ch. */
+enum tui_action tui_key_action(int ch)
+{
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		for (int k = 0; k < 4 && keys[i].keys[k]; k++)
+			if (keys[i].keys[k] == ch)
+				return keys[i].action;
+	return TUI_A_NONE;
+}
+
+static const tui_key *find_action(enum tui_action a)
+{
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		if (keys[i].action == a)
+			return &keys[i];
+	return NULL;
+}
+
+static int bar_item(const tui_key *k, int x, tui_bar_item *item)
+{
+	/* the first key of the name: "?" of "? F1", "+" of "+ Right l" */
+	snprintf(item->key, sizeof item->key, "%s", k->keyname);
+	item->key[strcspn(item->key, " ")] = '\0';
+	snprintf(item->label, sizeof item->label, "%s", k->bar);
+	item->x = x;
+	return (int)strlen(item->key) + 1 + (int)strlen(item->label);
+}
+
+/* Lays out the bottom bar within width, table order, Quit always last and
+ * always shown (see tui.h). */
+int tui_keybar(int width, tui_bar_item *items, int max)
+{
+	const tui_key *quit = find_action(TUI_A_QUIT);
+	tui_bar_item q;
+	int qlen = bar_item(quit, 0, &q);
+	int x = 0, n = 0;
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0] && n < max - 1; i++) {
+		if (!keys[i].bar || &keys[i] == quit)
+			continue;
+		tui_bar_item it;
+		int len = bar_item(&keys[i], x, &it);
+		if (x + len + 2 + qlen > width)
+			break;
+		items[n++] = it;
+		x += len + 2;
+	}
+	if (n < max && x + qlen <= width) {
+		q.x = x;
+		items[n++] = q;
+	}
+	return n;
+}

@@ -1,0 +1,292 @@
+/* Drawing: the parameter, results and plot panes, the status line, the key
+ * bar, the help and presets overlays and the too-small screen. Everything
+ * is drawn into stdscr; the loop refreshes. */
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ui.h"
+
+/* Writes s at (y, x), at most w columns, padded with blanks to w. */
+static void put_fit(int y, int x, int w, const char *s, int attr)
+{
+	if (w <= 0)
+		return;
+	attron(attr);
+	mvaddnstr(y, x, s, w);
+	int len = (int)strlen(s);
+	for (int i = len; i < w; i++)
+		mvaddch(y, x + i, ' ');
+	attroff(attr);
+}
+
+static void pane_title(const tui_ui *u, int pane, const tui_rect *r, const char *text)
+{
+	char buf[256];
+	snprintf(buf, sizeof buf, "%c%s", u->focus == pane ? '>' : ' ', text);
+	int attr = screen_attr(&u->caps, SCREEN_TITLE) | (u->focus == pane ? A_BOLD : 0);
+	put_fit(r->y, r->x, r->w, buf, attr);
+}
+
+/* The full parameter list (see ui.h). */
+int ui_all_entries(const tui_ui *u, const vbix_param_info **out, int max)
+{
+	size_t n;
+	const vbix_param_info *reg = vbix_registry(&n);
+	const vbix_params *p = &u->app->params;
+	int k = 0;
+	for (size_t i = 0; i < n && k < max; i++) {
+		int idx = 0;
+		if (sscanf(reg[i].key, "crack%d.", &idx) == 1 && idx >= 2) {
+			if (!(p->crack[idx - 2].depth > 0) && !(p->crack[idx - 1].depth > 0))
+				continue;
+		} else if (sscanf(reg[i].key, "tmd%d.", &idx) == 1 && idx >= 2) {
+			if (p->tmd_count < idx)
+				continue;
+		}
+		out[k++] = &reg[i];
+	}
+	return k;
+}
+
+static void draw_params(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.pane[TUI_PANE_PARAMS];
+	if (r->h == 0)
+		return;
+	const vbix_params *res = u->app->model ? vbix_model_params(u->app->model) : NULL;
+	char val[96], line[256];
+	int sel_attr = u->focus == TUI_PANE_PARAMS ? screen_attr(&u->caps, SCREEN_SELECT) : (int)A_BOLD;
+	if (!u->all) {
+		snprintf(line, sizeof line, "Parameters  %s", u->app->preset);
+		pane_title(u, TUI_PANE_PARAMS, r, line);
+		for (int i = 0; i < TUI_NFRONT && i + 1 < r->h; i++) {
+			const vbix_param_info *e = tui_front_param(i);
+			tui_fmt_param(&u->app->params, res, e, val, sizeof val);
+			snprintf(line, sizeof line, "%c %-18s %s", i == u->sel ? '>' : ' ', tui_param_label(e), val);
+			put_fit(r->y + 1 + i, r->x, r->w, line, i == u->sel ? sel_attr : 0);
+		}
+		if (r->h > TUI_NFRONT + 1)
+			put_fit(r->y + TUI_NFRONT + 1, r->x, r->w, "  a: all parameters  Enter: type value",
+				screen_attr(&u->caps, SCREEN_DIM));
+		return;
+	}
+	const vbix_param_info *ents[256];
+	int n = ui_all_entries(u, ents, 256);
+	if (u->all_sel >= n)
+		u->all_sel = n - 1;
+	int rows = r->h - 1;
+	if (u->all_sel < u->all_top)
+		u->all_top = u->all_sel;
+	if (u->all_sel >= u->all_top + rows)
+		u->all_top = u->all_sel - rows + 1;
+	snprintf(line, sizeof line, "All parameters %d/%d  (a: back)", u->all_sel + 1, n);
+	pane_title(u, TUI_PANE_PARAMS, r, line);
+	for (int i = 0; i < rows && u->all_top + i < n; i++) {
+		int k = u->all_top + i;
+		tui_fmt_param(&u->app->params, res, ents[k], val, sizeof val);
+		snprintf(line, sizeof line, "%c %-17s %s", k == u->all_sel ? '>' : ' ', ents[k]->key, val);
+		put_fit(r->y + 1 + i, r->x, r->w, line, k == u->all_sel ? sel_attr : 0);
+	}
+}
+
+static int hl_attr(const tui_ui *u, enum tui_hl h)
+{
+	switch (h) {
+	case TUI_HL_GOOD:
+		return screen_attr(&u->caps, SCREEN_GOOD);
+	case TUI_HL_BAD:
+		return screen_attr(&u->caps, SCREEN_BAD);
+	case TUI_HL_WARN:
+		return screen_attr(&u->caps, SCREEN_WARN);
+	case TUI_HL_HEAD:
+		return screen_attr(&u->caps, SCREEN_TITLE);
+	case TUI_HL_DIM:
+		return screen_attr(&u->caps, SCREEN_DIM);
+	default:
+		return 0;
+	}
+}
+
+static void draw_results(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.pane[TUI_PANE_RESULTS];
+	if (r->h == 0 || !u->app->model)
+		return;
+	tui_line lines[40];
+	int n = tui_results_lines(u->app->model, &u->app->res, r->w - 1, lines, 40);
+	if (n == 0)
+		return;
+	/* line 0 is the table header, drawn as the pane title */
+	pane_title(u, TUI_PANE_RESULTS, r, lines[0].text);
+	int rows = r->h - 1;
+	if (u->results_top > n - 1 - rows)
+		u->results_top = n - 1 - rows > 0 ? n - 1 - rows : 0;
+	for (int i = 0; i < rows && 1 + u->results_top + i < n; i++) {
+		const tui_line *l = &lines[1 + u->results_top + i];
+		int y = r->y + 1 + i;
+		put_fit(y, r->x + 1, r->w - 1, l->text, 0);
+		mvaddch(y, r->x, ' ');
+		if (l->hl != TUI_HL_NONE && l->hl_len > 0 && l->hl_start < r->w - 1) {
+			int len = l->hl_len;
+			if (l->hl_start + len > r->w - 1)
+				len = r->w - 1 - l->hl_start;
+			attron(hl_attr(u, l->hl));
+			mvaddnstr(y, r->x + 1 + l->hl_start, l->text + l->hl_start, len);
+			attroff(hl_attr(u, l->hl));
+		}
+	}
+}
+
+static void draw_plot(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.pane[TUI_PANE_PLOT];
+	if (r->h == 0)
+		return;
+	int x = r->x, w = r->w;
+	if (x > 0) { /* separator */
+		for (int y = r->y; y < r->y + r->h; y++) {
+			if (u->caps.ascii)
+				mvaddch(y, x, '|');
+			else
+				mvaddch(y, x, ACS_VLINE);
+		}
+		x++, w--;
+	}
+	tui_rect t = {r->y, x, 1, w};
+	pane_title(u, TUI_PANE_PLOT, &t, u->plot_title);
+	if (!u->plot_text)
+		return;
+	const char *p = u->plot_text;
+	for (int row = 1; row < r->h && *p; row++) {
+		const char *nl = strchr(p, '\n');
+		int len = nl ? (int)(nl - p) : (int)strlen(p);
+		char line[512];
+		snprintf(line, sizeof line, "%.*s", len < 511 ? len : 511, p);
+		put_fit(r->y + row, x, w, line, 0);
+		p = nl ? nl + 1 : p + len;
+	}
+}
+
+static void draw_status(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.status;
+	if (r->w == 0)
+		return;
+	char right[200] = "";
+	if (u->debug_timing && u->last_lat > 0)
+		snprintf(right, sizeof right, "key %.1f ms ", u->last_lat);
+	if (u->count)
+		snprintf(right + strlen(right), sizeof right - strlen(right), "count %d ", u->count);
+	int rw = (int)strlen(right);
+	if (u->input) {
+		char line[256];
+		snprintf(line, sizeof line, "%s = %s", u->input_key, u->input_buf);
+		put_fit(r->y, r->x, r->w, line, A_BOLD);
+		curs_set(1);
+		move(r->y, r->x + (int)strlen(line) < r->w ? r->x + (int)strlen(line) : r->w - 1);
+		return;
+	}
+	int attr = u->msg_kind == UI_MSG_ERROR && u->msg[0] ? screen_attr(&u->caps, SCREEN_ERROR) : 0;
+	put_fit(r->y, r->x, r->w - rw, u->msg, attr);
+	if (rw && rw < r->w)
+		put_fit(r->y, r->x + r->w - rw, rw, right, A_BOLD);
+}
+
+static void draw_keybar(tui_ui *u)
+{
+	const tui_rect *r = &u->lay.keybar;
+	tui_bar_item items[32];
+	int n = tui_keybar(r->w, items, 32);
+	move(r->y, 0);
+	clrtoeol();
+	for (int i = 0; i < n; i++) {
+		attron(screen_attr(&u->caps, SCREEN_KEY));
+		mvaddstr(r->y, items[i].x, items[i].key);
+		attroff(screen_attr(&u->caps, SCREEN_KEY));
+		addch(' ');
+		addstr(items[i].label);
+	}
+}
+
+static void box_at(const tui_ui *u, int y, int x, int h, int w)
+{
+	for (int i = 0; i < h; i++)
+		put_fit(y + i, x, w, "", 0);
+	if (u->caps.ascii) {
+		for (int i = 1; i < w - 1; i++)
+			mvaddch(y, x + i, '-'), mvaddch(y + h - 1, x + i, '-');
+		for (int i = 1; i < h - 1; i++)
+			mvaddch(y + i, x, '|'), mvaddch(y + i, x + w - 1, '|');
+		mvaddch(y, x, '+'), mvaddch(y, x + w - 1, '+');
+		mvaddch(y + h - 1, x, '+'), mvaddch(y + h - 1, x + w - 1, '+');
+	} else {
+		mvhline(y, x + 1, ACS_HLINE, w - 2);
+		mvhline(y + h - 1, x + 1, ACS_HLINE, w - 2);
+		mvvline(y + 1, x, ACS_VLINE, h - 2);
+		mvvline(y + 1, x + w - 1, ACS_VLINE, h - 2);
+		mvaddch(y, x, ACS_ULCORNER), mvaddch(y, x + w - 1, ACS_URCORNER);
+		mvaddch(y + h - 1, x, ACS_LLCORNER), mvaddch(y + h - 1, x + w - 1, ACS_LRCORNER);
+	}
+}
+
+static void draw_help(tui_ui *u)
+{
+	size_t nk;
+	const tui_key *k = tui_keys(&nk);
+	int w = u->cols - 4 < 90 ? u->cols - 4 : 90;
+	int h = (int)nk + 4 < u->lines - 2 ? (int)nk + 4 : u->lines - 2;
+	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
+	box_at(u, y, x, h, w);
+	put_fit(y, x + 2, 40, " vbix explorer: keys (any key closes) ", A_BOLD);
+	char line[256];
+	for (int i = 0; i < (int)nk && i < h - 3; i++) {
+		snprintf(line, sizeof line, "%-11s %s", k[i].keyname, k[i].help);
+		put_fit(y + 1 + i, x + 2, w - 4, line, 0);
+	}
+	put_fit(y + h - 2, x + 2, w - 4, "Speeds typed without a unit are km/h. Exports go to the current directory.",
+		screen_attr(&u->caps, SCREEN_DIM));
+}
+
+static void draw_presets(tui_ui *u)
+{
+	int w = 50, h = u->npresets + 3;
+	if (h > u->lines - 2)
+		h = u->lines - 2;
+	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
+	box_at(u, y, x, h, w);
+	put_fit(y, x + 2, 40, " presets (Enter loads, Esc closes) ", A_BOLD);
+	for (int i = 0; i < u->npresets && i < h - 2; i++) {
+		char line[128];
+		snprintf(line, sizeof line, "%c %s", i == u->preset_sel ? '>' : ' ', u->presets[i]);
+		put_fit(y + 1 + i, x + 2, w - 4, line, i == u->preset_sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
+	}
+	if (u->npresets == 0)
+		put_fit(y + 1, x + 2, w - 4, "(no presets found)", 0);
+}
+
+/* Draws the whole screen (see ui.h). */
+void ui_draw(tui_ui *u)
+{
+	erase();
+	curs_set(0);
+	if (u->lay.too_small) {
+		char msg[160];
+		snprintf(msg, sizeof msg, "terminal too small: %dx%d, vbix needs at least %dx%d", u->cols, u->lines,
+			 TUI_MIN_COLS, TUI_MIN_LINES);
+		int y = u->lines / 2 - 1;
+		mvaddnstr(y > 0 ? y : 0, 0, msg, u->cols);
+		mvaddnstr(y + 1 > 0 ? y + 1 : 0, 0, "enlarge the window, or press q to quit", u->cols);
+		return;
+	}
+	draw_params(u);
+	draw_results(u);
+	draw_plot(u);
+	draw_keybar(u);
+	if (u->overlay == UI_HELP)
+		draw_help(u);
+	else if (u->overlay == UI_PRESETS)
+		draw_presets(u);
+	draw_status(u);
+}

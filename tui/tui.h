@@ -1,0 +1,238 @@
+/* The curses explorer: declarations shared by the tui/ modules. Pure logic
+ * (layout, keys, formatting, stepping, the fallback plot, the app state)
+ * lives in modules without curses so the tests can run without a terminal;
+ * screen.c, panes.c and tui_main.c own the terminal. */
+#ifndef VBIX_TUI_H
+#define VBIX_TUI_H
+
+#include <stdatomic.h>
+#include <stddef.h>
+#include <pthread.h>
+
+#include "plot.h"
+#include "vbix.h"
+
+/* ---- layout.c ---- */
+
+#define TUI_MIN_COLS 80
+#define TUI_MIN_LINES 24
+
+typedef struct {
+	int y, x, h, w;
+} tui_rect;
+
+enum tui_pane { TUI_PANE_PARAMS, TUI_PANE_RESULTS, TUI_PANE_PLOT, TUI_NPANES };
+
+typedef struct {
+	int too_small;             /* below TUI_MIN_COLS x TUI_MIN_LINES */
+	tui_rect pane[TUI_NPANES]; /* h = 0 when hidden */
+	tui_rect status, keybar;
+} tui_layout;
+
+/* Computes the layout of a cols x lines screen. all_params: the parameter
+ * list takes the whole left column; zoom: a pane index to show alone, or -1. */
+void tui_layout_compute(int cols, int lines, int all_params, int zoom, tui_layout *l);
+
+/* ---- keys.c ---- */
+
+enum tui_action {
+	TUI_A_NONE,
+	TUI_A_QUIT,
+	TUI_A_HELP,
+	TUI_A_NEXT_PANE,
+	TUI_A_PREV_PANE,
+	TUI_A_REDRAW,
+	TUI_A_UP,
+	TUI_A_DOWN,
+	TUI_A_PGUP,
+	TUI_A_PGDN,
+	TUI_A_INC,
+	TUI_A_DEC,
+	TUI_A_INC_BIG,
+	TUI_A_DEC_BIG,
+	TUI_A_ENTER,
+	TUI_A_ALL_PARAMS,
+	TUI_A_NEXT_QUANT,
+	TUI_A_PREV_QUANT,
+	TUI_A_VIEW,
+	TUI_A_EXPORT_PNG,
+	TUI_A_EXPORT_SVG,
+	TUI_A_EXPORT_PDF,
+	TUI_A_EXPORT_CSV,
+	TUI_A_PRESETS,
+	TUI_A_RESET,
+	TUI_A_UNDO,
+	TUI_A_GNUPLOT,
+	TUI_A_ZOOM,
+	TUI_A_SCENARIO,
+	TUI_A_CANCEL,
+	TUI_NACTIONS
+};
+
+typedef struct {
+	int keys[4];          /* curses key codes; 0 ends the list */
+	const char *keyname;  /* as shown: "q F10" */
+	enum tui_action action;
+	const char *bar;      /* label in the bottom bar, or NULL */
+	const char *help;     /* one line in the help overlay */
+} tui_key;
+
+/* The key table, in help order. */
+const tui_key *tui_keys(size_t *n);
+
+/* The action bound to key ch (TUI_A_NONE if none). */
+enum tui_action tui_key_action(int ch);
+
+typedef struct {
+	int x;             /* column of the key name */
+	char key[12];      /* drawn highlighted */
+	char label[16];    /* drawn plain after the key */
+} tui_bar_item;
+
+/* Lays out the bottom bar from the key table within width; returns the
+ * number of items that fit. */
+int tui_keybar(int width, tui_bar_item *items, int max);
+
+/* ---- format.c ---- */
+
+/* v with sig significant digits, plain notation when reasonable ("14.06",
+ * "0.4203", "1.2e+07"). Always '.' as the decimal sign. */
+void tui_fmt_sig(char *buf, size_t size, double v, int sig);
+
+/* v with an SI prefix on unit ("1.181 MN/m", "25.71 kN s/m"). */
+void tui_fmt_eng(char *buf, size_t size, double v, const char *unit);
+
+/* A control percentage with sign ("+14.0%", "-3.2%"), "n/a" if not finite. */
+void tui_fmt_pct(char *buf, size_t size, double pct);
+
+/* 1 if pct is a clear improvement, -1 a clear deterioration, 0 otherwise. */
+int tui_verdict(double pct);
+
+/* The unit a parameter is shown in ("km/h" for speeds, else its SI unit)
+ * and the factor from SI to it. */
+const char *tui_display_unit(const vbix_param_info *e, double *scale);
+
+/* The value of e in p as shown in the TUI ("80 km/h", "0.2", "auto (22.5 m)"
+ * when resolved is given). */
+void tui_fmt_param(const vbix_params *p, const vbix_params *resolved, const vbix_param_info *e, char *buf,
+		   size_t size);
+
+/* A short label for a front parameter ("crack depth (CDR)"), or the key. */
+const char *tui_param_label(const vbix_param_info *e);
+
+/* Steps the value of e in p by steps (negative = down; big = coarse) from
+ * cur (SI, already resolved if auto). Writes the new value (SI or enum
+ * index) to *out. Returns 0, or -1 if e cannot be stepped. */
+int tui_step_value(const vbix_param_info *e, const vbix_params *p, double cur, int steps, int big, double *out);
+
+enum tui_hl { TUI_HL_NONE, TUI_HL_GOOD, TUI_HL_BAD, TUI_HL_WARN, TUI_HL_HEAD, TUI_HL_DIM };
+
+/* One line of the results pane with one highlighted span. */
+typedef struct {
+	char text[160];
+	int hl_start, hl_len;
+	enum tui_hl hl;
+} tui_line;
+
+/* The results pane as lines for a pane width (see results in issue 3).
+ * Returns the number of lines written (at most max). */
+int tui_results_lines(const vbix_model *m, const vbix_run_result *r, int width, tui_line *lines, int max);
+
+/* ---- cplot.c ---- */
+
+/* Draws spec as text in w x h characters (the fallback when gnuplot is
+ * missing): malloc'ed, lines separated by '\n'. ascii = 1 uses only ASCII
+ * (it always does; the flag is kept for line-drawing variants). */
+char *tui_cplot(const plot_spec *spec, int w, int h);
+
+/* ---- job.c: sweeps in the background ---- */
+
+typedef struct {
+	pthread_t thread;
+	int started;           /* thread running or not yet joined */
+	atomic_int cancel;
+	atomic_int finished;
+	atomic_size_t done, total;
+	int view;              /* PLOT_VIEW_SPEED / PLOT_VIEW_DETUNING */
+	vbix_params base;
+	vbix_sweep_axis axes[2];
+	int naxes;
+	vbix_sweep_row *rows;
+	size_t nrows;
+	int rc;
+	vbix_error err;
+	double ms;             /* wall time of the sweep */
+} tui_job;
+
+/* Starts the sweep of view over base on a background thread. */
+int tui_job_start(tui_job *j, int view, const vbix_params *base, vbix_error *err);
+
+/* 1 once the job has finished (then joined; rows are ready). */
+int tui_job_poll(tui_job *j);
+
+/* Cancels a running job and waits for it; frees its rows. */
+void tui_job_cancel(tui_job *j);
+
+/* Frees rows and axes of a finished job. */
+void tui_job_clear(tui_job *j);
+
+/* ---- app.c: the explorer's state without the terminal ---- */
+
+#define TUI_UNDO_MAX 64
+#define TUI_NFRONT 5
+
+typedef struct {
+	vbix_params params;          /* current case */
+	vbix_params preset_params;   /* for reset */
+	char preset[128];
+	vbix_params undo[TUI_UNDO_MAX];
+	int nundo;
+	vbix_model *model;           /* NULL only before the first success */
+	vbix_run_result res;
+	vbix_history hist_no, hist_tmd;
+	double recompute_ms;
+	int serial;                  /* bumps on each successful recompute */
+	/* plot */
+	int view, quant;
+	/* sweep views: results cached per view for params_serial */
+	tui_job job;
+	int job_view;                /* view the job (running or done) is for, -1 none */
+	int job_serial;              /* serial of the params it used */
+	plot_sweep_data sweep_data[PLOT_NVIEWS];
+	plot_spec sweep_spec[PLOT_NVIEWS];
+	int sweep_serial[PLOT_NVIEWS]; /* serial the cached data is for, -1 none */
+	int sweep_failed[PLOT_NVIEWS];
+} tui_app;
+
+/* Starts the app on p (already loaded from preset); computes the case. */
+int tui_app_init(tui_app *a, const vbix_params *p, const char *preset, vbix_error *err);
+
+/* Releases everything (cancels a running sweep). */
+void tui_app_free(tui_app *a);
+
+/* Sets key to text (units accepted); on any error the old case is kept and
+ * err says why. On success the change can be undone. */
+int tui_app_set(tui_app *a, const char *key, const char *text, vbix_error *err);
+
+/* Steps key by steps (big = coarse steps); as tui_app_set. */
+int tui_app_step(tui_app *a, const char *key, int steps, int big, vbix_error *err);
+
+/* Replaces the whole case (preset load, reset); as tui_app_set. */
+int tui_app_replace(tui_app *a, const vbix_params *p, vbix_error *err);
+
+/* Undoes the last change; returns 0, or -1 with nothing to undo. */
+int tui_app_undo(tui_app *a, vbix_error *err);
+
+/* The front parameters in display order (TUI_NFRONT of them). */
+const vbix_param_info *tui_front_param(int i);
+
+/* Builds the plot of the current view into spec (and sweep data); returns
+ * 1 if there is something to draw, 0 if a sweep is still computing (then
+ * *progress is its fraction done), -1 if nothing can be drawn (reason in
+ * why). Starts or restarts the background sweep as needed. */
+int tui_app_plot(tui_app *a, plot_spec *spec, double *progress, char *why, size_t why_size);
+
+/* Polls the background sweep; returns 1 when new sweep results arrived. */
+int tui_app_poll(tui_app *a);
+
+#endif
