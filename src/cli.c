@@ -69,8 +69,8 @@ int cli_parse_case(int argc, char **argv, cli_case *c, char **rest, int *nrest)
 		const char *a = argv[i];
 		if (!strcmp(a, "--set") || !strcmp(a, "-s") || !strncmp(a, "--set=", 6)) {
 			const char *kv = set_argument(argc, argv, &i);
-			if (!kv) {
-				fprintf(stderr, "vbix: %s needs KEY=VALUE\n", a);
+			if (!kv || !strchr(kv, '=') || kv[0] == '=') {
+				fprintf(stderr, "vbix: --set '%s': expected KEY=VALUE\n", kv ? kv : "");
 				return VBIX_EXIT_USAGE;
 			}
 			if (cli_apply_set(&c->params, kv, &err)) {
