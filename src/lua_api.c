@@ -1771,9 +1771,12 @@ static int l_params(lua_State *L)
 				int w = snprintf(names + used, sizeof names - used, "%s%s", k ? ", " : "", c->decl[k].name);
 				used += w > 0 ? (size_t)w : 0;
 			}
-			return luaL_error(L, "--set %.*s: not a parameter of this scenario (it declares: %s; model "
-					     "parameters are registry keys such as bridge.L)", len, a,
-					  c->ndecl ? names : "none");
+			char msg[600];
+			snprintf(msg, sizeof msg,
+				 "--set %.*s: not a parameter of this scenario (it declares: %s; model parameters are "
+				 "registry keys such as bridge.L)",
+				 len, a, c->ndecl ? names : "none");
+			return luaL_error(L, "%s", msg);
 		}
 	}
 	lua_createtable(L, 0, c->ndecl);

@@ -1,0 +1,1 @@
+return { bridge = { L = -5 } }

@@ -1,0 +1,2 @@
+local t = {}
+return { bridge = { L = t.missing.field } }

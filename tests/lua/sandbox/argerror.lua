@@ -1,0 +1,2 @@
+local m = vbix.model()
+m:shape(1, "middle")

@@ -1,0 +1,2 @@
+-- a runaway loop: the instruction budget stops it
+while true do end

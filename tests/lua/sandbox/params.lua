@@ -1,0 +1,2 @@
+local P = vbix.params{{"speed", 80, "km/h", "speed"}}
+print("speed", P.speed)

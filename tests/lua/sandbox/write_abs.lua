@@ -1,0 +1,1 @@
+vbix.write_csv("/tmp/vbix-escape.csv", {"a"}, {{1}})
