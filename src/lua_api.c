@@ -1787,6 +1787,75 @@ static int l_params(lua_State *L)
 	return 1;
 }
 
+/* The Lua half of the library: helpers written in Lua over the C
+ * functions, run once with the vbix table as its argument. */
+static const char lua_prelude[] =
+	"local vbix = ...\n"
+	"local function fail(fn, n, what) error(('bad argument #%d to \\'%s\\' (%s)'):format(n, fn, what), 3) end\n"
+	"-- n evenly spaced values from a to b\n"
+	"function vbix.linspace(a, b, n)\n"
+	"  if type(a) ~= 'number' or type(b) ~= 'number' then fail('linspace', 1, 'numbers expected') end\n"
+	"  n = n or 50\n"
+	"  if math.type(n) ~= 'integer' or n < 2 then fail('linspace', 3, 'an integer >= 2 expected') end\n"
+	"  local t = {}\n"
+	"  for i = 0, n - 1 do t[i + 1] = a + (b - a) * i / (n - 1) end\n"
+	"  return t\n"
+	"end\n"
+	"-- a, a + step, ... up to b (inclusive, tolerant to rounding)\n"
+	"function vbix.range(a, b, step)\n"
+	"  if type(step) ~= 'number' or step == 0 or (b - a) / step < 0 then fail('range', 3, 'a step towards b expected') end\n"
+	"  local t, n = {}, math.floor((b - a) / step + 1e-9)\n"
+	"  for i = 0, n do t[i + 1] = a + i * step end\n"
+	"  return t\n"
+	"end\n"
+	"-- the value at a dotted path: vbix.get(r, 'cases.tmd.overall.bridge_acc')\n"
+	"function vbix.get(t, path)\n"
+	"  for k in string.gmatch(path, '[^.]+') do\n"
+	"    if type(t) ~= 'table' then return nil end\n"
+	"    t = t[k]\n"
+	"  end\n"
+	"  return t\n"
+	"end\n"
+	"-- {f(row) for each row}; f may be a dotted path\n"
+	"function vbix.column(rows, f)\n"
+	"  local t = {}\n"
+	"  for i, row in ipairs(rows) do\n"
+	"    if type(f) == 'string' then t[i] = vbix.get(row, f) else t[i] = f(row, i) end\n"
+	"  end\n"
+	"  return t\n"
+	"end\n"
+	"-- a * k element by element (a new array)\n"
+	"function vbix.scale(a, k)\n"
+	"  local t = {}\n"
+	"  for i, v in ipairs(a) do t[i] = v * k end\n"
+	"  return t\n"
+	"end\n"
+	"-- the largest |value| of an array\n"
+	"function vbix.max_abs(a)\n"
+	"  local m = 0\n"
+	"  for _, v in ipairs(a) do m = math.max(m, math.abs(v)) end\n"
+	"  return m\n"
+	"end\n"
+	"-- prints rows under a header, columns aligned; numbers with fmt (default %.4g)\n"
+	"function vbix.print_table(header, rows, fmt)\n"
+	"  local cells, width = {header}, {}\n"
+	"  for _, row in ipairs(rows) do\n"
+	"    local r = {}\n"
+	"    for j, v in ipairs(row) do\n"
+	"      r[j] = type(v) == 'number' and string.format(type(fmt) == 'table' and fmt[j] or fmt or '%.4g', v) or tostring(v)\n"
+	"    end\n"
+	"    cells[#cells + 1] = r\n"
+	"  end\n"
+	"  for _, r in ipairs(cells) do\n"
+	"    for j, v in ipairs(r) do width[j] = math.max(width[j] or 0, utf8.len(v) or #v) end\n"
+	"  end\n"
+	"  for _, r in ipairs(cells) do\n"
+	"    local out = {}\n"
+	"    for j, v in ipairs(r) do out[j] = v .. string.rep(' ', width[j] - (utf8.len(v) or #v)) end\n"
+	"    print('  ' .. table.concat(out, '  '))\n"
+	"  end\n"
+	"end\n";
+
 /* ---- the library ----------------------------------------------------- */
 
 int luaopen_vbix(lua_State *L)
@@ -1860,6 +1929,10 @@ int luaopen_vbix(lua_State *L)
 	lua_remove(L, -2);
 	lua_pushcclosure(L, l_printf, 1);
 	lua_setfield(L, -2, "printf");
+	if (luaL_loadbufferx(L, lua_prelude, sizeof lua_prelude - 1, "=vbix prelude", "t") != LUA_OK)
+		return lua_error(L);
+	lua_pushvalue(L, -2);
+	lua_call(L, 1, 0);
 	return 1;
 }
 
