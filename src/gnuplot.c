@@ -530,6 +530,36 @@ static void tidy_dumb(char *s)
 	*w = '\0';
 }
 
+/* Runs one plot: cmd (the terminal and output already set) gets the plot
+ * and the markers; on success *out holds gnuplot's stdout before the marker
+ * (NUL-terminated) and g->last_error the gist of its stderr. cmd is freed. */
+static int gp_batch(gp_session *g, gp_buf *cmd, const plot_spec *spec, size_t buckets, int dumb, gp_buf *out,
+		    vbix_error *err)
+{
+	gp_buf eb = {0};
+	char om[32], em[32];
+	int rc = 0;
+	if (write_plot(cmd, spec, buckets, dumb) < 0)
+		rc = vbix_fail(err, VBIX_EINPUT, "nothing to plot");
+	write_markers(cmd, ++g->seq, om, em, sizeof om);
+	if (!rc && cmd->oom)
+		rc = vbix_fail(err, VBIX_ENOMEM, "out of memory");
+	if (!rc)
+		rc = gp_exchange(g, cmd, om, em, out, &eb, err);
+	free(cmd->p);
+	if (rc) {
+		free(out->p), free(eb.p);
+		out->p = NULL;
+		return rc;
+	}
+	char *mark = memmem(out->p, out->len, om, strlen(om));
+	*mark = '\0';
+	char *emark = memmem(eb.p, eb.len, em, strlen(em));
+	gist_error(eb.p, (size_t)(emark - eb.p), g->last_error, sizeof g->last_error);
+	free(eb.p);
+	return 0;
+}
+
 /* Draws spec with the dumb terminal (see gnuplot.h). */
 int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **text, vbix_error *err)
 {
@@ -540,29 +570,11 @@ int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **te
 		return vbix_fail(err, VBIX_EINPUT, "plot area %dx%d is too small", w, h);
 	if (gp_ensure(g, err))
 		return err ? (int)err->code : VBIX_EINPUT;
-	gp_buf cmd = {0}, out = {0}, eb = {0};
-	char om[32], em[32];
+	gp_buf cmd = {0}, out = {0};
 	buf_printf(&cmd, "reset\nset term dumb size %d,%d mono\nset output\n", w, h);
-	if (write_plot(&cmd, spec, (size_t)(w > 20 ? 2 * w : 40), 1) < 0) {
-		free(cmd.p);
-		return vbix_fail(err, VBIX_EINPUT, "nothing to plot");
-	}
-	write_markers(&cmd, ++g->seq, om, em, sizeof om);
-	if (cmd.oom) {
-		free(cmd.p);
-		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
-	}
-	int rc = gp_exchange(g, &cmd, om, em, &out, &eb, err);
-	free(cmd.p);
-	if (rc) {
-		free(out.p), free(eb.p);
+	int rc = gp_batch(g, &cmd, spec, (size_t)(w > 20 ? 2 * w : 40), 1, &out, err);
+	if (rc)
 		return rc;
-	}
-	char *mark = memmem(out.p, out.len, om, strlen(om));
-	*mark = '\0';
-	char *emark = memmem(eb.p, eb.len, em, strlen(em));
-	gist_error(eb.p, (size_t)(emark - eb.p), g->last_error, sizeof g->last_error);
-	free(eb.p);
 	tidy_dumb(out.p);
 	if (!strchr(out.p, '\n') && strlen(out.p) < 2) {
 		free(out.p);
@@ -608,30 +620,14 @@ int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w
 	if (!probe)
 		return vbix_fail(err, VBIX_EINPUT, "cannot write %s: %s", path, strerror(errno));
 	fclose(probe);
-	gp_buf cmd = {0}, out = {0}, eb = {0};
-	char om[32], em[32];
+	gp_buf cmd = {0}, out = {0};
 	buf_printf(&cmd, "reset\nset term %s\nset output ", term);
 	buf_quoted(&cmd, path);
 	buf_puts(&cmd, "\n");
-	if (write_plot(&cmd, spec, dumb ? 200 : 0, dumb) < 0) {
-		free(cmd.p);
-		return vbix_fail(err, VBIX_EINPUT, "nothing to plot");
-	}
-	write_markers(&cmd, ++g->seq, om, em, sizeof om);
-	if (cmd.oom) {
-		free(cmd.p);
-		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
-	}
-	int rc = gp_exchange(g, &cmd, om, em, &out, &eb, err);
-	free(cmd.p);
+	int rc = gp_batch(g, &cmd, spec, dumb ? 200 : (size_t)(w > 500 ? 2 * w : 1000), dumb, &out, err);
 	free(out.p);
-	if (rc) {
-		free(eb.p);
+	if (rc)
 		return rc;
-	}
-	char *emark = memmem(eb.p, eb.len, em, strlen(em));
-	gist_error(eb.p, (size_t)(emark - eb.p), g->last_error, sizeof g->last_error);
-	free(eb.p);
 	FILE *f = fopen(path, "rb");
 	long size = -1;
 	if (f) {

@@ -58,8 +58,20 @@ char *tui_cplot(const plot_spec *spec, int w, int h)
 		y0 -= 1;
 		y1 += 1;
 	}
-	/* frame: y labels in 10 columns, x labels and the legend below */
-	int left = 10, top = 0, bottom = h - 3; /* rows top..bottom hold the plot */
+	/* frame: y labels in 10 columns; x tick labels, the x label and the
+	 * legend below */
+	int left = 10, top = 0;
+	/* the legend wraps over up to three rows */
+	int legend_rows = 1, lc = left;
+	for (int k = 0; k < spec->nseries; k++) {
+		int len = (int)strlen(spec->series[k].title) + 2;
+		if (lc + len > w && lc > left && legend_rows < 3)
+			legend_rows++, lc = left;
+		lc += len + 3;
+	}
+	if (h - 3 - legend_rows < 3)
+		legend_rows = 1;
+	int bottom = h - 3 - legend_rows; /* rows top..bottom hold the plot */
 	int pw = w - left - 1, ph = bottom - top + 1;
 	for (int c = left; c < w; c++)
 		grid[bottom * (w + 1) + c] = '-';
@@ -87,8 +99,10 @@ char *tui_cplot(const plot_spec *spec, int w, int h)
 		int c = left + (int)lround((double)i / 2 * (pw - 1)) - len / 2;
 		if (c + len > w)
 			c = w - len;
-		put(grid, w, h - 2, c, lab);
+		put(grid, w, bottom + 1, c, lab);
 	}
+	int xl = (int)strlen(spec->xlabel);
+	put(grid, w, bottom + 2, left + (pw - xl) / 2 > 0 ? left + (pw - xl) / 2 : 0, spec->xlabel);
 	for (int k = 0; k < spec->nseries; k++) {
 		const plot_series *s = &spec->series[k];
 		char m = marks[k % (sizeof marks - 1)];
@@ -111,15 +125,19 @@ char *tui_cplot(const plot_spec *spec, int w, int h)
 			prev_c = c;
 		}
 	}
-	/* legend: "* title  # title" on the last row */
-	int c = left;
+	/* legend: "* title   # title" below the x label */
+	int c = left, row = bottom + 3;
 	for (int k = 0; k < spec->nseries; k++) {
 		char item[80];
 		snprintf(item, sizeof item, "%c %s", marks[k % (sizeof marks - 1)], spec->series[k].title);
-		if (c + (int)strlen(item) > w)
-			break;
-		put(grid, w, h - 1, c, item);
-		c += (int)strlen(item) + 3;
+		int len = (int)strlen(item);
+		if (c + len > w && c > left) {
+			if (row + 1 >= h)
+				break;
+			row++, c = left;
+		}
+		put(grid, w, row, c, item);
+		c += len + 3;
 	}
 	return grid;
 }

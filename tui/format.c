@@ -124,14 +124,21 @@ void tui_fmt_param(const vbix_params *p, const vbix_params *resolved, const vbix
 			return;
 		}
 		tui_fmt_sig(num, sizeof num, v * scale, 5);
-		/* drop trailing zeros of a plain number: 0.20000 -> 0.2 */
-		if (strchr(num, '.') && !strchr(num, 'e')) {
+		/* drop trailing zeros: 0.20000 -> 0.2, 3.5000e+10 -> 3.5e+10 */
+		char *ex = strchr(num, 'e');
+		char expo[16] = "";
+		if (ex) {
+			snprintf(expo, sizeof expo, "%s", ex);
+			*ex = '\0';
+		}
+		if (strchr(num, '.')) {
 			char *z = num + strlen(num) - 1;
 			while (*z == '0')
 				*z-- = '\0';
 			if (*z == '.')
 				*z = '\0';
 		}
+		strcat(num, expo);
 		snprintf(buf, size, "%s%s%s", num, unit[0] ? " " : "", unit);
 		return;
 	}

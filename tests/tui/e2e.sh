@@ -1,0 +1,162 @@
+#!/bin/bash
+# End-to-end through tmux: start on the default preset, raise the crack
+# depth and see the frequency ratio fall, change the speed and see the
+# peaks change, set the TMD mass ratio to zero and see the control % vanish,
+# cycle plots and views, export a PNG (or, without gnuplot, see the hint)
+# and a CSV, type an invalid value and see the refusal, resize small and
+# back, undo, presets, help, quit. MODE "none" hides gnuplot from PATH.
+VBIX=$1
+MODE=${2:-gnuplot}
+source "$(dirname "$0")/lib.sh"
+
+if [ "$MODE" = none ]; then
+	ENVS=(TERM=xterm PATH="$WORK/empty-path")
+else
+	command -v gnuplot >/dev/null || { echo "SKIP: gnuplot not installed"; exit 77; }
+	ENVS=(TERM=xterm)
+fi
+
+# press KEYS... then wait for TEXT; prints how long the screen took
+press() {
+	local text=$1
+	shift
+	local t0
+	t0=$(ms)
+	keys "$@"
+	wait_for "$text"
+	echo "   ($* -> '$text' on screen after $(( $(ms) - t0 )) ms)"
+}
+
+start 100 30 "${ENVS[@]}" -- --debug-timing
+wait_for "Peaks"
+wait_for "x1.0000"
+if [ "$MODE" = none ]; then
+	wait_for "built-in plot"
+	wait_for "apt-get install gnuplot-nox"
+	ok "no gnuplot: built-in plot and the install hint"
+else
+	wait_for "time (s)"
+fi
+screen >"$WORK/first-screen.txt"
+ok "first screen on the default preset"
+
+# crack depth 0 -> 0.3 (selected first): ratio falls below 1
+press "crack depth (CDR)  0.3" 3 0 +
+wait_gone "x1.0000"
+row "f1 " | grep -q "x0.9" || fail "ratio did not fall: $(row 'f1 ')"
+wait_for "detuned"
+ok "CDR 0.3: $(row 'f1 ' | sed 's/ *|.*//')"
+
+# speed 80 -> 120 km/h: the peaks change
+before=$(row "bridge disp mm" | cut -c1-40)
+keys j j
+press "vehicle speed      120 km/h" ">" ">"
+wait_for "recomputed"
+after=$(row "bridge disp mm" | cut -c1-40)
+[ "$before" != "$after" ] || fail "peaks did not change with the speed: $before"
+ok "speed 120 km/h: '$before' -> '$after'"
+
+# TMD mass ratio to zero: no control %
+keys j j
+press "tmd.mu = 0  (recomputed" 6 -
+wait_for "TMD none"
+row "bridge disp mm" | grep -q "%" && fail "control % still shown with mu = 0"
+ok "mu = 0: control gone: $(row 'body acc m/s2' | cut -c1-40)"
+press "undone" u
+wait_for "TMD mass ratio     0.03"
+row "body acc m/s2" | grep -q "%" || fail "undo did not bring the TMD back"
+ok "undo restores the TMD"
+
+# an invalid value is refused, the explorer keeps running
+keys k k k k
+wait_for "> crack depth (CDR)"
+keys Enter
+wait_for "crack.depth ="
+press "refused" 2 Enter
+row "crack depth (CDR)" | grep -q "0.3" || fail "old value not kept"
+keys Enter
+wait_for "crack.depth ="
+keys -l "0.1x"
+press "refused" Enter
+ok "invalid values refused: $(row refused | cut -c1-90)"
+keys Enter
+wait_for "crack.depth ="
+keys -l "0.25"
+press "crack depth (CDR)  0.25" Enter
+ok "typed value accepted"
+
+# plots: cycle the quantities, then the views
+press "Plot 2/15 bridge velocity" n
+press "Plot 6/15 body acceleration" 4 n
+press "Plot 12/15 mode contributions" N 7 n
+press "Plot 1/15 bridge displacement" 4 n
+press "Plot: control vs speed" v
+wait_for "speed (km/h)" 20
+press "Plot: detuning vs CDR" v
+wait_for "crack depth ratio" 20
+wait_for "re-tuned" 20
+press "Plot 1/15" v
+ok "quantities and views cycle"
+
+# exports
+if [ "$MODE" = none ]; then
+	press "apt-get install gnuplot-nox" P
+	ok "PNG without gnuplot: $(row 'cannot export' | cut -c1-90)"
+else
+	press "wrote vbix-bridge_disp-001.png" P
+	[ "$(head -c 4 "$WORK/vbix-bridge_disp-001.png" | tail -c 3)" = PNG ] || fail "not a PNG"
+	press "wrote vbix-bridge_disp-001.svg" S
+	grep -q "<svg" "$WORK/vbix-bridge_disp-001.svg" || fail "not an SVG"
+	ok "PNG and SVG written"
+fi
+press "wrote vbix-run-001.csv" C
+head -1 "$WORK/vbix-run-001.csv" | grep -q "bridge_disp" || fail "CSV header"
+[ "$(wc -l <"$WORK/vbix-run-001.csv")" -gt 100 ] || fail "CSV too short"
+ok "CSV written"
+
+# help, presets, all parameters, panes, redraw
+press "vbix explorer: keys" "?"
+press "Peaks" Escape
+wait_gone "vbix explorer: keys"
+press "presets (Enter loads" p
+press "Peaks" Escape
+press "All parameters" a
+wait_for "bridge.L"
+keys a
+wait_gone "All parameters"
+keys Tab Tab Tab C-l
+wait_for "Peaks"
+ok "help, presets, all parameters, Tab, Ctrl-L"
+
+# reset to the preset
+press "reset to the preset" r
+wait_for "crack depth (CDR)  0 "
+ok "reset"
+
+# resize small and back
+T resize-window -t main -x 70 -y 20
+wait_for "terminal too small"
+T resize-window -t main -x 120 -y 40
+wait_for "Peaks"
+wait_gone "terminal too small"
+ok "resize to 70x20 and back to 120x40"
+
+# key-press latency as seen through tmux (polling every 20 ms)
+lat=()
+for i in 1 2 3 4 5 6 7 8; do
+	t0=$(ms)
+	keys "+"
+	wait_for "crack depth (CDR)  0.0$i "
+	lat+=($(( $(ms) - t0 )))
+done
+echo "   tmux-observed key-to-screen (ms, 20 ms polling): ${lat[*]}"
+
+# quit cleanly
+keys q
+st=$(wait_exit 10)
+[ "$st" = 0 ] || fail "quit: exit $st"
+wait_gone "Peaks" 5
+grep -v "key-to-screen" "$WORK/stderr" | grep -q . && fail "stderr not empty"
+echo "   $(cat "$WORK/stderr")"
+ok "quit: exit 0, screen restored"
+echo "e2e ($MODE): all passed"

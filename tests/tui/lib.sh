@@ -1,0 +1,92 @@
+# Helpers for the tmux end-to-end tests of the explorer: a private tmux
+# server per test (-L with a unique name, so parallel ctest runs do not
+# collide), polling capture-pane for expected text instead of sleeping.
+# Source it after setting VBIX.
+
+command -v tmux >/dev/null 2>&1 || { echo "SKIP: tmux not installed"; exit 77; }
+
+VBIX=$(realpath "$VBIX")
+SOCK="vbix-$(basename "$0" .sh)-$$-${RANDOM}"
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/vbix-tui-XXXXXX")
+mkdir -p "$WORK/empty-path"
+FAILS=0
+
+T() { tmux -L "$SOCK" "$@"; }
+
+cleanup() {
+	T kill-server >/dev/null 2>&1
+	rm -rf "$WORK"
+}
+trap cleanup EXIT
+
+ms() { date +%s%3N; }
+
+screen() { T capture-pane -p -t main 2>/dev/null; }
+
+fail() {
+	echo "FAIL: $*"
+	echo "----- screen -----"
+	screen
+	echo "------------------"
+	[ -s "$WORK/stderr" ] && { echo "----- stderr -----"; cat "$WORK/stderr"; }
+	exit 1
+}
+
+ok() { echo "ok: $*"; }
+
+# wait_for TEXT [SECONDS]: until TEXT is on the screen.
+wait_for() {
+	local text=$1 limit=$(( $(ms) + ${2:-10} * 1000 ))
+	while ! screen | grep -qF -- "$text"; do
+		[ "$(ms)" -gt "$limit" ] && fail "timed out waiting for '$text'"
+		sleep 0.02
+	done
+}
+
+# wait_gone TEXT [SECONDS]: until TEXT has left the screen.
+wait_gone() {
+	local text=$1 limit=$(( $(ms) + ${2:-10} * 1000 ))
+	while screen | grep -qF -- "$text"; do
+		[ "$(ms)" -gt "$limit" ] && fail "timed out waiting for '$text' to go"
+		sleep 0.02
+	done
+}
+
+# wait_file FILE [SECONDS]
+wait_file() {
+	local f=$1 limit=$(( $(ms) + ${2:-10} * 1000 ))
+	while [ ! -s "$f" ]; do
+		[ "$(ms)" -gt "$limit" ] && fail "timed out waiting for $f"
+		sleep 0.02
+	done
+}
+
+# row TEXT: the screen line holding TEXT.
+row() { screen | grep -F -- "$1" | head -1; }
+
+# start COLS LINES ENV... -- ARGS...: runs vbix tui in a new tmux server;
+# its exit status lands in $WORK/exit, its stderr in $WORK/stderr.
+start() {
+	local cols=$1 lines=$2
+	shift 2
+	local envs=()
+	while [ $# -gt 0 ] && [ "$1" != "--" ]; do envs+=("$1"); shift; done
+	[ "${1:-}" = "--" ] && shift
+	local q=""
+	for a in "$@"; do q+=" $(printf '%q' "$a")"; done
+	local e=""
+	for a in "${envs[@]}"; do e+=" $(printf '%q' "$a")"; done
+	rm -f "$WORK/exit"
+	T -f /dev/null new-session -d -s main -x "$cols" -y "$lines" \
+		"cd $(printf '%q' "$WORK") && env$e $(printf '%q' "$VBIX") tui$q 2>$(printf '%q' "$WORK/stderr"); echo \$? > $(printf '%q' "$WORK/exit"); exec sleep 600"
+	T set-option -t main window-size manual >/dev/null 2>&1 || true
+}
+
+# keys KEY...: sends keys to the explorer.
+keys() { T send-keys -t main "$@"; }
+
+# wait_exit [SECONDS]: until vbix has exited; prints its status.
+wait_exit() {
+	wait_file "$WORK/exit" "${1:-10}"
+	cat "$WORK/exit"
+}

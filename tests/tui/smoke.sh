@@ -1,0 +1,60 @@
+#!/bin/bash
+# Smoke run: the explorer draws a fixed number of frames and exits 0 with
+# nothing on stderr (under -DVBIX_SANITIZE=ON this is the ASan/UBSan run);
+# it refuses to start without a terminal; Ctrl-C and SIGTERM restore the
+# terminal.
+VBIX=$1
+source "$(dirname "$0")/lib.sh"
+
+# no terminal: a message and a non-zero exit, no curses
+out=$("$VBIX" tui </dev/null 2>&1 >/dev/null)
+rc=$?
+[ $rc -ne 0 ] || fail "vbix tui without a terminal exited 0"
+echo "$out" | grep -q "needs a terminal" || fail "no-terminal message: $out"
+"$VBIX" </dev/null >/dev/null 2>&1 && fail "vbix without arguments and without a terminal exited 0"
+ok "no terminal refused ($out)"
+
+for term in xterm vt100; do
+	for opts in "" "--no-color --ascii"; do
+		# shellcheck disable=SC2086
+		start 100 30 TERM=$term -- --max-frames 12 $opts
+		st=$(wait_exit 30)
+		[ "$st" = 0 ] || fail "TERM=$term $opts --max-frames: exit $st"
+		[ -s "$WORK/stderr" ] && fail "TERM=$term $opts: stderr not empty"
+		T kill-server
+		ok "TERM=$term $opts: 12 frames, exit 0, clean stderr"
+	done
+done
+
+# also with a sweep view and the fallback plot (gnuplot hidden)
+start 100 30 TERM=xterm PATH="$WORK/empty-path" -- --max-frames 40
+wait_for "Peaks"
+keys v
+st=$(wait_exit 30)
+[ "$st" = 0 ] || fail "sweep smoke: exit $st"
+[ -s "$WORK/stderr" ] && fail "sweep smoke: stderr not empty"
+T kill-server
+ok "sweep view without gnuplot: exit 0, clean stderr"
+
+# Ctrl-C quits and leaves the alternate screen (xterm has one)
+start 100 30 TERM=xterm --
+wait_for "Peaks"
+keys C-c
+st=$(wait_exit 10)
+[ "$st" = 130 ] || fail "Ctrl-C: exit $st (want 130)"
+wait_gone "Peaks" 5
+T kill-server
+ok "Ctrl-C: exit 130, screen restored"
+
+# SIGTERM from outside
+start 100 30 TERM=xterm --
+wait_for "Peaks"
+pid=$(T list-panes -t main -F '#{pane_pid}')
+vpid=$(pgrep -P "$pid" -x vbix | head -1)
+[ -n "$vpid" ] || fail "no vbix process under the pane"
+kill -TERM "$vpid"
+st=$(wait_exit 10)
+[ "$st" = 143 ] || fail "SIGTERM: exit $st (want 143)"
+wait_gone "Peaks" 5
+ok "SIGTERM: exit 143, screen restored"
+echo "smoke: all passed"

@@ -1,0 +1,347 @@
+/* The explorer's pure logic without a terminal: layout, the key table and
+ * bar, number and parameter formatting, parameter steps, the results lines,
+ * the fallback plot, and the app state (set, refuse, undo, sweeps). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <curses.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "tui.h"
+
+static int inside(const tui_rect *r, int cols, int lines)
+{
+	return r->x >= 0 && r->y >= 0 && r->x + r->w <= cols && r->y + r->h <= lines;
+}
+
+static int overlap(const tui_rect *a, const tui_rect *b)
+{
+	if (a->h == 0 || b->h == 0)
+		return 0;
+	return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
+}
+
+static void test_layout(void)
+{
+	static const int sizes[][2] = {{80, 24}, {100, 30}, {120, 40}, {200, 60}, {81, 25}};
+	for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+		int c = sizes[s][0], l = sizes[s][1];
+		for (int all = 0; all < 2; all++) {
+			tui_layout lay;
+			tui_layout_compute(c, l, all, -1, &lay);
+			CHECK(!lay.too_small, "%dx%d fits", c, l);
+			CHECK(lay.status.y == l - 2 && lay.keybar.y == l - 1, "status and bar at the bottom %dx%d", c, l);
+			for (int p = 0; p < TUI_NPANES; p++) {
+				CHECK(inside(&lay.pane[p], c, l - 2), "pane %d inside %dx%d", p, c, l);
+				for (int q = p + 1; q < TUI_NPANES; q++)
+					CHECK(!overlap(&lay.pane[p], &lay.pane[q]), "panes %d %d apart at %dx%d", p, q, c, l);
+			}
+			CHECK(lay.pane[TUI_PANE_PARAMS].h >= 1 + TUI_NFRONT, "front parameters fit at %dx%d", c, l);
+			if (!all)
+				CHECK(lay.pane[TUI_PANE_RESULTS].h >= 16, "results get 16 rows at %dx%d (got %d)", c, l,
+				      lay.pane[TUI_PANE_RESULTS].h);
+			else
+				CHECK(lay.pane[TUI_PANE_RESULTS].h == 0, "results hidden with the full list");
+			CHECK(lay.pane[TUI_PANE_PLOT].w >= 40, "plot at least 40 wide at %dx%d", c, l);
+		}
+	}
+	tui_layout lay;
+	tui_layout_compute(79, 24, 0, -1, &lay);
+	CHECK(lay.too_small, "79 columns too small");
+	tui_layout_compute(80, 23, 0, -1, &lay);
+	CHECK(lay.too_small, "23 lines too small");
+	CHECK(lay.status.w == 80, "status line kept when too small");
+	tui_layout_compute(100, 30, 0, TUI_PANE_PLOT, &lay);
+	CHECK(lay.pane[TUI_PANE_PLOT].w == 100 && lay.pane[TUI_PANE_PLOT].h == 28 && lay.pane[TUI_PANE_PARAMS].h == 0,
+	      "zoomed plot takes the body");
+	tui_layout_compute(0, 0, 0, -1, &lay);
+	CHECK(lay.too_small, "0x0 handled");
+}
+
+static void test_keys(void)
+{
+	CHECK(tui_key_action('q') == TUI_A_QUIT && tui_key_action(KEY_F(10)) == TUI_A_QUIT, "q and F10 quit");
+	CHECK(tui_key_action('?') == TUI_A_HELP && tui_key_action(KEY_F(1)) == TUI_A_HELP, "? and F1 help");
+	CHECK(tui_key_action('j') == TUI_A_DOWN && tui_key_action(KEY_DOWN) == TUI_A_DOWN, "j = Down");
+	CHECK(tui_key_action('k') == TUI_A_UP && tui_key_action(KEY_UP) == TUI_A_UP, "k = Up");
+	CHECK(tui_key_action('\t') == TUI_A_NEXT_PANE, "Tab");
+	CHECK(tui_key_action(12) == TUI_A_REDRAW, "Ctrl-L");
+	CHECK(tui_key_action('+') == TUI_A_INC && tui_key_action('-') == TUI_A_DEC, "+ -");
+	CHECK(tui_key_action(KEY_SRIGHT) == TUI_A_INC_BIG, "Shift-Right is a big step");
+	CHECK(tui_key_action('\r') == TUI_A_ENTER && tui_key_action('\n') == TUI_A_ENTER, "Enter");
+	CHECK(tui_key_action('#') == TUI_A_NONE, "unbound key");
+	/* every key appears once */
+	size_t n;
+	const tui_key *k = tui_keys(&n);
+	for (size_t i = 0; i < n; i++) {
+		CHECK(k[i].help && k[i].help[0], "key %s has help", k[i].keyname);
+		for (int a = 0; a < 4 && k[i].keys[a]; a++)
+			CHECK(tui_key_action(k[i].keys[a]) == k[i].action, "key %s bound once", k[i].keyname);
+	}
+	tui_bar_item items[32];
+	for (int w = 40; w <= 200; w += 40) {
+		int m = tui_keybar(w, items, 32);
+		CHECK(m >= 2, "bar has items at %d", w);
+		CHECK(!strcmp(items[m - 1].label, "Quit"), "Quit last at width %d", w);
+		int end = items[m - 1].x + (int)strlen(items[m - 1].key) + 1 + (int)strlen(items[m - 1].label);
+		CHECK(end <= w, "bar fits %d (ends at %d)", w, end);
+		for (int i = 1; i < m; i++)
+			CHECK(items[i].x > items[i - 1].x, "items in order");
+	}
+	int m80 = tui_keybar(80, items, 32);
+	int has_help = 0;
+	for (int i = 0; i < m80; i++)
+		has_help |= !strcmp(items[i].label, "Help");
+	CHECK(has_help, "Help in the 80-column bar");
+}
+
+static void test_format(void)
+{
+	char b[64];
+	tui_fmt_sig(b, sizeof b, 14.0612, 4);
+	CHECK(!strcmp(b, "14.06"), "14.06: %s", b);
+	tui_fmt_sig(b, sizeof b, 0.42031, 4);
+	CHECK(!strcmp(b, "0.4203"), "0.4203: %s", b);
+	tui_fmt_sig(b, sizeof b, 9.99996, 4);
+	CHECK(!strcmp(b, "10.00") || !strcmp(b, "10.0"), "carry: %s", b);
+	tui_fmt_sig(b, sizeof b, 1.5e7, 3);
+	CHECK(!strcmp(b, "1.50e+07"), "big: %s", b);
+	tui_fmt_sig(b, sizeof b, NAN, 3);
+	CHECK(!strcmp(b, "n/a"), "nan: %s", b);
+	tui_fmt_sig(b, sizeof b, -0.5, 3);
+	CHECK(!strcmp(b, "-0.500"), "negative: %s", b);
+	CHECK(strchr(b, ',') == NULL, "decimal point");
+	tui_fmt_eng(b, sizeof b, 790700, "N/m");
+	CHECK(!strcmp(b, "790.7 kN/m"), "eng k: %s", b);
+	tui_fmt_eng(b, sizeof b, 1.181e6, "N/m");
+	CHECK(!strcmp(b, "1.181 MN/m"), "eng M: %s", b);
+	tui_fmt_eng(b, sizeof b, -2.5e-3, "m");
+	CHECK(!strcmp(b, "-2.500 mm"), "eng m: %s", b);
+	tui_fmt_pct(b, sizeof b, 13.64);
+	CHECK(!strcmp(b, "+13.6%"), "pct: %s", b);
+	tui_fmt_pct(b, sizeof b, -0.01);
+	CHECK(!strcmp(b, "+0.0%"), "tiny pct: %s", b);
+	CHECK(tui_verdict(5) == 1 && tui_verdict(-5) == -1 && tui_verdict(0.1) == 0 && tui_verdict(NAN) == 0, "verdicts");
+
+	vbix_params p;
+	vbix_params_default(&p);
+	const vbix_param_info *v0 = vbix_param_find("vehicle.v0");
+	double scale;
+	CHECK(!strcmp(tui_display_unit(v0, &scale), "km/h") && scale == 3.6, "speed shown in km/h");
+	tui_fmt_param(&p, NULL, v0, b, sizeof b);
+	CHECK(!strcmp(b, "80 km/h"), "80 km/h: %s", b);
+	tui_fmt_param(&p, NULL, vbix_param_find("crack.x"), b, sizeof b);
+	CHECK(!strcmp(b, "18 m"), "18 m: %s", b);
+	tui_fmt_param(&p, NULL, vbix_param_find("tmd.mu"), b, sizeof b);
+	CHECK(!strcmp(b, "0.03"), "0.03: %s", b);
+	tui_fmt_param(&p, NULL, vbix_param_find("crack.model"), b, sizeof b);
+	CHECK(!strcmp(b, "narkis_seed"), "enum: %s", b);
+	vbix_params r = p;
+	p.x_obs = NAN;
+	r.x_obs = 22.5;
+	tui_fmt_param(&p, &r, vbix_param_find("sim.x_obs"), b, sizeof b);
+	CHECK(!strcmp(b, "auto (22.50 m)"), "auto resolved: %s", b);
+	for (int i = 0; i < TUI_NFRONT; i++) {
+		const vbix_param_info *e = tui_front_param(i);
+		CHECK(e && e->front, "front parameter %d in the registry and flagged front", i);
+	}
+}
+
+static void test_steps(void)
+{
+	vbix_params p;
+	vbix_params_default(&p);
+	double v;
+	const vbix_param_info *cd = vbix_param_find("crack.depth");
+	CHECK(tui_step_value(cd, &p, 0.0, 1, 0, &v) == 0 && fabs(v - 0.01) < 1e-12, "CDR +0.01: %g", v);
+	CHECK(tui_step_value(cd, &p, 0.2, 3, 0, &v) == 0 && v == 0.23, "CDR 0.2 + 3 steps = 0.23 exactly: %.17g", v);
+	CHECK(tui_step_value(cd, &p, 0.2, 1, 1, &v) == 0 && fabs(v - 0.25) < 1e-12, "big step 0.05");
+	CHECK(tui_step_value(cd, &p, 0.0, -1, 0, &v) == 0 && v == 0.0, "CDR clamps at 0");
+	const vbix_param_info *sp = vbix_param_find("vehicle.v0");
+	CHECK(tui_step_value(sp, &p, 80 / 3.6, 1, 0, &v) == 0 && fabs(v * 3.6 - 85) < 1e-9, "speed +5 km/h: %g", v * 3.6);
+	CHECK(tui_step_value(sp, &p, 80 / 3.6, -1, 1, &v) == 0 && fabs(v * 3.6 - 60) < 1e-9, "speed -20 km/h");
+	const vbix_param_info *cx = vbix_param_find("crack.x");
+	CHECK(tui_step_value(cx, &p, 18, 1, 0, &v) == 0 && fabs(v - 18.45) < 1e-9, "crack.x + L/100: %g", v);
+	const vbix_param_info *mu = vbix_param_find("tmd.mu");
+	CHECK(tui_step_value(mu, &p, 0.005, -1, 0, &v) == 0 && v == 0.0, "mu down to 0");
+	const vbix_param_info *cm = vbix_param_find("crack.model");
+	CHECK(tui_step_value(cm, &p, 0, -1, 0, &v) == 0 && v == 3, "enum wraps backwards: %g", v);
+	CHECK(tui_step_value(cm, &p, 3, 1, 0, &v) == 0 && v == 0, "enum wraps forwards");
+	const vbix_param_info *cv = vbix_param_find("sim.convective");
+	CHECK(tui_step_value(cv, &p, 1, 1, 0, &v) == 0 && v == 0, "bool toggles");
+	const vbix_param_info *nm = vbix_param_find("sim.modes");
+	CHECK(tui_step_value(nm, &p, 10, 1, 1, &v) == 0 && v == 15, "int big step 5");
+	CHECK(tui_step_value(nm, &p, 1, -1, 0, &v) == 0 && v == 1, "int clamps at min");
+	const vbix_param_info *E = vbix_param_find("bridge.E");
+	CHECK(tui_step_value(E, &p, 35e9, 1, 0, &v) == 0 && fabs(v - 38.5e9) < 1e3, "relative step 10%%: %g", v);
+}
+
+static void test_cplot(void)
+{
+	double x[100], y[100], y2[100];
+	for (int i = 0; i < 100; i++) {
+		x[i] = i * 0.05;
+		y[i] = sin(x[i] * 2) * 0.01;
+		y2[i] = 0.5 * y[i];
+	}
+	plot_spec s;
+	memset(&s, 0, sizeof s);
+	s.nseries = 2;
+	s.series[0] = (plot_series){"no TMD", 100, x, y, 1};
+	s.series[1] = (plot_series){"TMD", 100, x, y2, 1};
+	char *t = tui_cplot(&s, 60, 20);
+	CHECK(t != NULL, "fallback plot drawn");
+	if (t) {
+		int lines = 0, maxw = 0, w = 0;
+		for (char *c = t; *c; c++) {
+			if (*c == '\n')
+				lines++, maxw = w > maxw ? w : maxw, w = 0;
+			else
+				w++;
+			CHECK((unsigned char)*c < 128, "ASCII only");
+		}
+		CHECK(lines == 20 && maxw == 60, "60x20 (%dx%d)", maxw, lines);
+		CHECK(strstr(t, "* no TMD") && strstr(t, "# TMD"), "legend");
+		CHECK(strstr(t, "0.0100") || strstr(t, "0.00999") || strstr(t, "0.01"), "y max label:\n%s", t);
+		free(t);
+	}
+	plot_spec empty;
+	memset(&empty, 0, sizeof empty);
+	t = tui_cplot(&empty, 40, 10);
+	CHECK(t && strstr(t, "nothing to plot"), "empty plot says so");
+	free(t);
+	CHECK(tui_cplot(&s, 10, 3) == NULL, "too small refused");
+	/* strided, with NaN */
+	double xy[20];
+	for (int i = 0; i < 10; i++)
+		xy[2 * i] = i, xy[2 * i + 1] = i == 5 ? NAN : i * i;
+	plot_spec st;
+	memset(&st, 0, sizeof st);
+	st.nseries = 1;
+	st.series[0] = (plot_series){"sq", 10, xy, xy + 1, 2};
+	t = tui_cplot(&st, 40, 12);
+	CHECK(t && strstr(t, "81"), "strided series, max 81");
+	free(t);
+}
+
+static const char *line_with(const tui_line *l, int n, const char *s)
+{
+	for (int i = 0; i < n; i++)
+		if (strstr(l[i].text, s))
+			return l[i].text;
+	return NULL;
+}
+
+static void test_app(void)
+{
+	vbix_params p;
+	vbix_params_default(&p);
+	tui_app *a = calloc(1, sizeof *a);
+	vbix_error err;
+	CHECK(tui_app_init(a, &p, "pakrashi", &err) == 0, "app starts: %s", err.msg);
+	tui_line lines[40];
+	int n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	CHECK(n == 16, "16 result lines (got %d)", n);
+	for (int i = 0; i < n; i++)
+		CHECK((int)strlen(lines[i].text) <= 39, "line %d fits 39: '%s'", i, lines[i].text);
+	CHECK(lines[0].hl == TUI_HL_HEAD && strstr(lines[0].text, "control"), "header first");
+	const char *bd = line_with(lines, n, "bridge disp mm");
+	CHECK(bd && strstr(bd, "14.06"), "intact bridge peak 14.06 mm: %s", bd ? bd : "");
+	const char *ba = line_with(lines, n, "body acc m/s2");
+	double acc = ba ? atof(ba + 15) : 0;
+	CHECK_CLOSE(acc, 0.420, 3e-3, 0, "body acc 0.420 (MODEL.md 7): %s", ba ? ba : "");
+	CHECK(line_with(lines, n, "x1.0000") != NULL, "intact ratio 1");
+	CHECK(line_with(lines, n, "on tune") != NULL, "intact: TMD on tune");
+	int good = 0;
+	for (int i = 0; i < n; i++)
+		good += lines[i].hl == TUI_HL_GOOD;
+	CHECK(good >= 3, "improvements highlighted (%d)", good);
+
+	/* deeper crack: ratio falls and the TMD is detuned */
+	CHECK(tui_app_set(a, "crack.depth", "0.3", &err) == 0, "set CDR: %s", err.msg);
+	n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	const char *f = line_with(lines, n, "f1 ");
+	CHECK(f && !strstr(f, "x1.0000"), "ratio below 1: %s", f ? f : "");
+	CHECK(line_with(lines, n, "detuned") != NULL, "detuned shown");
+	/* refused values keep the old case */
+	double before = a->params.crack[0].depth;
+	CHECK(tui_app_set(a, "crack.depth", "2", &err) != 0, "CDR 2 refused");
+	CHECK(strstr(err.msg, "crack.depth") != NULL, "message names the key: %s", err.msg);
+	CHECK(a->params.crack[0].depth == before, "old value kept");
+	CHECK(tui_app_set(a, "crack.x", "60", &err) != 0, "crack outside the span refused: %s", err.msg);
+	CHECK(tui_app_set(a, "vehicle.v0", "abc", &err) != 0, "malformed number refused");
+	/* speed typed without unit means km/h */
+	CHECK(tui_app_set(a, "vehicle.v0", "100", &err) == 0, "speed 100");
+	CHECK(fabs(a->params.v0 * 3.6 - 100) < 1e-9, "100 km/h: %g", a->params.v0 * 3.6);
+	CHECK(tui_app_set(a, "vehicle.v0", "30m/s", &err) == 0 && fabs(a->params.v0 - 30) < 1e-12, "units kept");
+	/* mu = 0: no TMD, no control */
+	CHECK(tui_app_set(a, "tmd.mu", "0", &err) == 0, "mu 0: %s", err.msg);
+	CHECK(!a->res.has_tmd, "no TMD case");
+	n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	bd = line_with(lines, n, "bridge disp mm");
+	CHECK(bd && strstr(bd, "-") && !strstr(bd, "%"), "no control %%: %s", bd ? bd : "");
+	CHECK(line_with(lines, n, "TMD none") != NULL, "TMD none");
+	/* undo walks back */
+	CHECK(tui_app_undo(a, &err) == 0 && a->params.tmd_mu == 0.03, "undo mu");
+	CHECK(tui_app_undo(a, &err) == 0 && fabs(a->params.v0 - 100 / 3.6) < 1e-9, "undo speed");
+	CHECK(tui_app_step(a, "crack.depth", -1, 0, &err) == 0 && fabs(a->params.crack[0].depth - 0.29) < 1e-12, "step");
+	CHECK(tui_app_step(a, "crack.model", 1, 0, &err) == 0 && a->params.crack_model == 1, "enum step");
+	CHECK(tui_app_step(a, "tmd.damping", 1, 0, &err) == 0, "damping rule step: %s", err.msg);
+	/* a refused step keeps the case */
+	tui_app_set(a, "crack.depth", "0", &err);
+	CHECK(tui_app_step(a, "crack.depth", -1, 0, &err) != 0, "step below 0 refused");
+	while (tui_app_undo(a, &err) == 0)
+		;
+	CHECK(a->params.crack[0].depth == 0 && a->params.v0 == p.v0, "undo back to the start");
+
+	/* plots of every quantity */
+	for (int q = 0; q < plot_quantity_count(); q++) {
+		a->quant = q;
+		plot_spec s;
+		double prog;
+		char why[200];
+		CHECK(tui_app_plot(a, &s, &prog, why, sizeof why) == 1, "quantity %s plots", plot_quantity_name(q));
+	}
+	/* the sweep views compute in the background */
+	for (int v = PLOT_VIEW_SPEED; v <= PLOT_VIEW_DETUNING; v++) {
+		a->view = v;
+		plot_spec s;
+		double prog;
+		char why[200];
+		int rc = tui_app_plot(a, &s, &prog, why, sizeof why);
+		CHECK(rc == 0, "view %d starts computing", v);
+		int polls = 0;
+		while (!tui_app_poll(a) && polls < 2000) {
+			usleep(5000);
+			polls++;
+		}
+		rc = tui_app_plot(a, &s, &prog, why, sizeof why);
+		CHECK(rc == 1, "view %d drawn (%s)", v, why);
+		CHECK(s.nseries >= 4, "view %d has series and the marker (%d)", v, s.nseries);
+		CHECK(s.series[0].n > 10, "view %d has points", v);
+	}
+	/* cancel: a change during a sweep restarts it, Esc cancels */
+	a->view = PLOT_VIEW_SPEED;
+	tui_app_set(a, "crack.depth", "0.1", &err);
+	plot_spec s;
+	double prog;
+	char why[200];
+	CHECK(tui_app_plot(a, &s, &prog, why, sizeof why) == 0, "new sweep after a change");
+	tui_job_cancel(&a->job);
+	a->job_view = -1;
+	tui_app_free(a);
+	free(a);
+}
+
+int main(void)
+{
+	test_layout();
+	test_keys();
+	test_format();
+	test_steps();
+	test_cplot();
+	test_app();
+	return check_summary();
+}

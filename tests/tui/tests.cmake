@@ -1,0 +1,18 @@
+# The explorer's tests (issue 3): unit tests without a terminal, the gnuplot
+# module, `vbix plot`, and end-to-end runs of the TUI through tmux, with and
+# without gnuplot on PATH. Scripts exit 77 (skipped) when tmux is missing.
+set(VBIX_TUI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/tui)
+
+foreach(name test_tui test_gnuplot)
+  add_executable(${name} ${VBIX_TUI_TESTS}/${name}.c ${CMAKE_CURRENT_SOURCE_DIR}/check.c)
+  target_link_libraries(${name} PRIVATE vbix_tui vbix_front vbix_engine)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tui)
+  add_test(NAME tui_${name} COMMAND ${name})
+endforeach()
+
+add_test(NAME tui_cli_plot COMMAND bash ${VBIX_TUI_TESTS}/cli_plot.sh $<TARGET_FILE:vbix>)
+add_test(NAME tui_smoke COMMAND bash ${VBIX_TUI_TESTS}/smoke.sh $<TARGET_FILE:vbix>)
+add_test(NAME tui_e2e COMMAND bash ${VBIX_TUI_TESTS}/e2e.sh $<TARGET_FILE:vbix> gnuplot)
+add_test(NAME tui_e2e_no_gnuplot COMMAND bash ${VBIX_TUI_TESTS}/e2e.sh $<TARGET_FILE:vbix> none)
+set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 180)
