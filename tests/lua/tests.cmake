@@ -83,3 +83,9 @@ foreach(s ${VBIX_SCENARIOS})
            COMMAND ${VBIX_BIN} script ${s} --set fast=true --out-dir ${LUA_W}/scenarios
            WORKING_DIRECTORY ${LUA_W})
 endforeach()
+
+# the C entry points of the explorer (lua_scenario_describe/run/list)
+add_executable(test_lua_entry ${LUA_T}/test_entry.c ${CMAKE_CURRENT_SOURCE_DIR}/check.c)
+target_link_libraries(test_lua_entry PRIVATE vbix_front vbix_engine)
+target_include_directories(test_lua_entry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME lua_entry_points COMMAND test_lua_entry ${LUA_T})
