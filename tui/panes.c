@@ -249,21 +249,25 @@ static void draw_help(tui_ui *u)
 		screen_attr(&u->caps, SCREEN_DIM));
 }
 
-static void draw_presets(tui_ui *u)
+/* A centred menu of n names (stride bytes apart) with sel highlighted. */
+static void draw_menu(tui_ui *u, const char *title, const char *names, size_t stride, int n, int sel)
 {
-	int w = 50, h = u->npresets + 3;
+	int w = u->cols - 4 < 56 ? u->cols - 4 : 56, h = n + 2;
+	if (h < 3)
+		h = 3;
 	if (h > u->lines - 2)
 		h = u->lines - 2;
+	int rows = h - 2, top = sel >= rows ? sel - rows + 1 : 0;
 	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
 	box_at(u, y, x, h, w);
-	put_fit(y, x + 2, 40, " presets (Enter loads, Esc closes) ", A_BOLD);
-	for (int i = 0; i < u->npresets && i < h - 2; i++) {
-		char line[128];
-		snprintf(line, sizeof line, "%c %s", i == u->preset_sel ? '>' : ' ', u->presets[i]);
-		put_fit(y + 1 + i, x + 2, w - 4, line, i == u->preset_sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
+	put_fit(y, x + 2, w - 4, title, A_BOLD);
+	for (int i = 0; i < rows && top + i < n; i++) {
+		char line[160];
+		snprintf(line, sizeof line, "%c %s", top + i == sel ? '>' : ' ', names + (size_t)(top + i) * stride);
+		put_fit(y + 1 + i, x + 2, w - 4, line, top + i == sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
 	}
-	if (u->npresets == 0)
-		put_fit(y + 1, x + 2, w - 4, "(no presets found)", 0);
+	if (n == 0)
+		put_fit(y + 1, x + 2, w - 4, "(none found)", 0);
 }
 
 /* Draws the whole screen (see ui.h). */
@@ -287,6 +291,10 @@ void ui_draw(tui_ui *u)
 	if (u->overlay == UI_HELP)
 		draw_help(u);
 	else if (u->overlay == UI_PRESETS)
-		draw_presets(u);
+		draw_menu(u, " presets (Enter loads, Esc closes) ", u->presets[0], sizeof u->presets[0], u->npresets,
+			  u->preset_sel);
+	else if (u->overlay == UI_SCENARIOS)
+		draw_menu(u, " scenarios (Enter runs on this case, Esc closes) ", u->scenarios[0],
+			  sizeof u->scenarios[0], u->nscenarios, u->scenario_sel);
 	draw_status(u);
 }

@@ -176,6 +176,49 @@ void tui_job_cancel(tui_job *j);
 /* Frees rows and axes of a finished job. */
 void tui_job_clear(tui_job *j);
 
+/* ---- scenario.c: Lua scenarios in the background ---- */
+
+#include <signal.h>
+#include <limits.h>
+
+typedef struct {
+	pthread_t thread;
+	int started, joined, lock_ready;
+	atomic_int finished;
+	atomic_uint gen;           /* bumps on new output */
+	volatile sig_atomic_t abort_flag;
+	pthread_mutex_t lock;      /* guards log */
+	char *log;
+	size_t len, cap;
+	char name[128];
+	char path[PATH_MAX];
+	vbix_params base;
+	int rc;
+	vbix_error err;
+	double ms;
+} tui_scenario;
+
+/* The shipped scenarios (names relative to the scenario directory). */
+int tui_scenario_list(char names[][128], int max);
+
+/* Starts scenario name (shipped, or an absolute path) over base. */
+int tui_scenario_start(tui_scenario *s, const char *name, const vbix_params *base, vbix_error *err);
+
+/* 1 when the scenario has just finished (then joined). */
+int tui_scenario_poll(tui_scenario *s);
+
+/* 1 while a scenario runs. */
+int tui_scenario_running(const tui_scenario *s);
+
+/* Asks a running scenario to stop and waits for it. */
+void tui_scenario_stop(tui_scenario *s);
+
+/* The last `lines` lines of the scenario's output (malloc'ed). */
+char *tui_scenario_tail(tui_scenario *s, int lines);
+
+/* Stops a running scenario and frees its output. */
+void tui_scenario_free(tui_scenario *s);
+
 /* ---- app.c: the explorer's state without the terminal ---- */
 
 #define TUI_UNDO_MAX 64

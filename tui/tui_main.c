@@ -98,6 +98,19 @@ static void update_plot(tui_ui *u)
 	if (r->h < 3 || r->w < 22 || u->lay.too_small)
 		return;
 	int w = r->w - (r->x > 0 ? 1 : 0), h = r->h - 1;
+	if (u->show_log) {
+		tui_scenario *sc = &u->scen;
+		if (tui_scenario_running(sc))
+			snprintf(u->plot_title, sizeof u->plot_title, "Scenario %s: running (Esc stops)", sc->name);
+		else if (sc->rc)
+			snprintf(u->plot_title, sizeof u->plot_title, "Scenario %s: failed", sc->name);
+		else
+			snprintf(u->plot_title, sizeof u->plot_title, "Scenario %s: done in %.1f s (Esc closes)", sc->name,
+				 sc->ms / 1000);
+		u->scen_gen = atomic_load(&sc->gen);
+		u->plot_text = tui_scenario_tail(sc, h);
+		return;
+	}
 	plot_spec spec;
 	double progress;
 	char why[200];
@@ -298,30 +311,54 @@ static void load_presets(tui_ui *u)
 			u->preset_sel = i;
 }
 
-static void presets_key(tui_ui *u, int ch)
+/* Up/Down/Enter/Esc in a menu of n items; returns 1 on Enter. */
+static int menu_key(tui_ui *u, int ch, int *sel, int n)
 {
 	enum tui_action act = tui_key_action(ch);
-	if (act == TUI_A_UP && u->preset_sel > 0)
-		u->preset_sel--;
-	else if (act == TUI_A_DOWN && u->preset_sel + 1 < u->npresets)
-		u->preset_sel++;
-	else if (act == TUI_A_CANCEL || act == TUI_A_QUIT || act == TUI_A_PRESETS)
+	if (act == TUI_A_UP && *sel > 0)
+		(*sel)--;
+	else if (act == TUI_A_DOWN && *sel + 1 < n)
+		(*sel)++;
+	else if (act == TUI_A_CANCEL || act == TUI_A_QUIT || act == TUI_A_PRESETS || act == TUI_A_SCENARIO)
 		u->overlay = UI_NONE;
-	else if (act == TUI_A_ENTER && u->npresets > 0) {
+	else if (act == TUI_A_ENTER && n > 0) {
 		u->overlay = UI_NONE;
-		vbix_params p;
-		vbix_error err;
-		const char *name = u->presets[u->preset_sel];
-		if (preset_load(name, &p, &err) || tui_app_replace(u->app, &p, &err)) {
-			say(u, UI_MSG_ERROR, "preset %s: %s", name, err.msg);
-			return;
-		}
-		u->app->preset_params = p;
-		snprintf(u->app->preset, sizeof u->app->preset, "%s", name);
-		char what[128];
-		snprintf(what, sizeof what, "loaded preset %s (u undoes)", name);
-		changed(u, what);
+		return 1;
 	}
+	return 0;
+}
+
+static void scenarios_key(tui_ui *u, int ch)
+{
+	if (!menu_key(u, ch, &u->scenario_sel, u->nscenarios))
+		return;
+	vbix_error err;
+	const char *name = u->scenarios[u->scenario_sel];
+	if (tui_scenario_start(&u->scen, name, &u->app->params, &err)) {
+		say(u, UI_MSG_ERROR, "scenario %s: %s", name, err.msg);
+		return;
+	}
+	u->show_log = 1;
+	u->plot_dirty = 1;
+	say(u, UI_MSG_INFO, "running %s on the current case (files go to the current directory)", name);
+}
+
+static void presets_key(tui_ui *u, int ch)
+{
+	if (!menu_key(u, ch, &u->preset_sel, u->npresets))
+		return;
+	vbix_params p;
+	vbix_error err;
+	const char *name = u->presets[u->preset_sel];
+	if (preset_load(name, &p, &err) || tui_app_replace(u->app, &p, &err)) {
+		say(u, UI_MSG_ERROR, "preset %s: %s", name, err.msg);
+		return;
+	}
+	u->app->preset_params = p;
+	snprintf(u->app->preset, sizeof u->app->preset, "%s", name);
+	char what[128];
+	snprintf(what, sizeof what, "loaded preset %s (u undoes)", name);
+	changed(u, what);
 }
 
 static void next_pane(tui_ui *u, int dir)
@@ -359,6 +396,10 @@ static int handle_key(tui_ui *u, int ch)
 	}
 	if (u->overlay == UI_PRESETS) {
 		presets_key(u, ch);
+		return 0;
+	}
+	if (u->overlay == UI_SCENARIOS) {
+		scenarios_key(u, ch);
 		return 0;
 	}
 	if (u->lay.too_small) {
@@ -465,6 +506,11 @@ static int handle_key(tui_ui *u, int ch)
 	case TUI_A_NEXT_QUANT:
 	case TUI_A_PREV_QUANT: {
 		int n = plot_quantity_count();
+		if (u->show_log) {
+			u->show_log = 0;
+			u->plot_dirty = 1;
+			break;
+		}
 		int d = (act == TUI_A_NEXT_QUANT ? 1 : -1) * (u->count ? u->count : 1);
 		u->count = 0;
 		if (a->view != PLOT_VIEW_TIME)
@@ -475,6 +521,7 @@ static int handle_key(tui_ui *u, int ch)
 		break;
 	}
 	case TUI_A_VIEW:
+		u->show_log = 0;
 		a->view = (a->view + 1) % PLOT_NVIEWS;
 		u->plot_dirty = 1;
 		say(u, UI_MSG_INFO, "view: %s", view_name(a->view));
@@ -520,11 +567,19 @@ static int handle_key(tui_ui *u, int ch)
 		relayout(u);
 		break;
 	case TUI_A_SCENARIO:
-		say(u, UI_MSG_ERROR, "scenarios: not available in this build yet (run them with vbix script)");
+		u->nscenarios = tui_scenario_list(u->scenarios, UI_MAX_SCENARIOS);
+		u->overlay = UI_SCENARIOS;
 		break;
 	case TUI_A_CANCEL:
 		u->count = 0;
-		if (a->job_view >= 0) {
+		if (tui_scenario_running(&u->scen)) {
+			tui_scenario_stop(&u->scen);
+			say(u, UI_MSG_INFO, "scenario stopped");
+			u->plot_dirty = 1;
+		} else if (u->show_log) {
+			u->show_log = 0;
+			u->plot_dirty = 1;
+		} else if (a->job_view >= 0) {
 			tui_job_cancel(&a->job);
 			a->job_view = -1;
 			a->view = PLOT_VIEW_TIME;
@@ -592,6 +647,15 @@ static int run_loop(tui_ui *u, long max_frames)
 			return 0;
 		if (tui_app_poll(u->app))
 			u->plot_dirty = 1;
+		if (tui_scenario_poll(&u->scen)) {
+			u->plot_dirty = 1;
+			if (u->scen.rc)
+				say(u, UI_MSG_ERROR, "scenario %s: %s", u->scen.name, u->scen.err.msg);
+			else
+				say(u, UI_MSG_INFO, "scenario %s finished in %.1f s", u->scen.name, u->scen.ms / 1000);
+		}
+		if (u->show_log && atomic_load(&u->scen.gen) != u->scen_gen)
+			u->plot_dirty = 1;
 		if (u->plot_dirty)
 			update_plot(u);
 		ui_draw(u);
@@ -604,7 +668,7 @@ static int run_loop(tui_ui *u, long max_frames)
 		}
 		if (max_frames > 0 && ++frames >= max_frames)
 			return 0;
-		timeout(u->plot_busy ? 50 : 250);
+		timeout(u->plot_busy || tui_scenario_running(&u->scen) ? 50 : 250);
 		int ch = getch();
 		if (ch == ERR)
 			continue;
@@ -698,6 +762,7 @@ int cmd_tui(int argc, char **argv)
 	run_loop(u, max_frames);
 	int sig = screen_pending_signal();
 	screen_end();
+	tui_scenario_free(&u->scen);
 	gp_close(u->gp);
 	free(u->plot_text);
 	tui_app_free(app);

@@ -7,10 +7,11 @@
 #include "screen.h"
 #include "tui.h"
 
-enum ui_overlay { UI_NONE, UI_HELP, UI_PRESETS };
+enum ui_overlay { UI_NONE, UI_HELP, UI_PRESETS, UI_SCENARIOS };
 enum ui_msg { UI_MSG_INFO, UI_MSG_ERROR };
 
 #define UI_MAX_PRESETS 64
+#define UI_MAX_SCENARIOS 64
 #define UI_MAX_LAT 4096
 
 typedef struct {
@@ -36,12 +37,18 @@ typedef struct {
 	/* presets menu */
 	char presets[UI_MAX_PRESETS][64];
 	int npresets, preset_sel;
+	/* scenarios menu and the running scenario */
+	char scenarios[UI_MAX_SCENARIOS][128];
+	int nscenarios, scenario_sel;
+	tui_scenario scen;
+	int show_log;      /* the plot pane shows the scenario's output */
+	unsigned scen_gen; /* output generation drawn */
 	/* plot */
 	gp_session *gp;
 	char gp_why[400];  /* why gnuplot is not used, "" if it is */
 	int gp_failures;
 	char *plot_text;   /* lines for the plot pane */
-	char plot_title[160];
+	char plot_title[320];
 	int plot_dirty;
 	int plot_busy;     /* a sweep is computing */
 	/* timing */

@@ -128,6 +128,15 @@ keys Tab Tab Tab C-l
 wait_for "Peaks"
 ok "help, presets, all parameters, Tab, Ctrl-L"
 
+# a Lua scenario from the explorer: Table 3 in the plot pane
+press "scenarios (Enter runs" o
+keys j j j j j j j
+wait_for "> paper/table3.lua"
+press "finished in" Enter
+wait_for "largest difference"
+press "Plot 1/15" n
+ok "scenario paper/table3.lua ran inside the explorer"
+
 # reset to the preset
 press "reset to the preset" r
 wait_for "crack depth (CDR)  0 "
