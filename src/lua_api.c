@@ -375,9 +375,13 @@ static void push_history(lua_State *L, const vbix_history *h, size_t every)
 
 /* ---- models ---------------------------------------------------------- */
 
+/* The model at idx; an error if it is not one or was closed. */
 static lua_model *check_model(lua_State *L, int idx)
 {
-	return luaL_checkudata(L, idx, MODEL_MT);
+	lua_model *lm = luaL_checkudata(L, idx, MODEL_MT);
+	if (!lm->m)
+		luaL_error(L, "vbix.model: the model was closed");
+	return lm;
 }
 
 /* Builds the engine model of lm->p (replacing the old one on success). */
@@ -919,7 +923,7 @@ static int m_sweep(lua_State *L)
 
 static int m_gc(lua_State *L)
 {
-	lua_model *lm = check_model(L, 1);
+	lua_model *lm = luaL_checkudata(L, 1, MODEL_MT);
 	vbix_model_free(lm->m);
 	lm->m = NULL;
 	return 0;
@@ -927,7 +931,7 @@ static int m_gc(lua_State *L)
 
 static int m_tostring(lua_State *L)
 {
-	lua_model *lm = check_model(L, 1);
+	lua_model *lm = luaL_checkudata(L, 1, MODEL_MT);
 	if (!lm->m) {
 		lua_pushstring(L, "vbix.model (closed)");
 		return 1;
@@ -943,12 +947,10 @@ static int m_tostring(lua_State *L)
 	return 1;
 }
 
-/* A method on a model whose __close/__gc already ran is an error, not a crash. */
+/* Methods; any use of a model whose __close already ran is an error. */
 static int m_index(lua_State *L)
 {
-	lua_model *lm = check_model(L, 1);
-	if (!lm->m)
-		return luaL_error(L, "vbix.model: the model was closed");
+	check_model(L, 1);
 	lua_pushvalue(L, 2);
 	lua_rawget(L, lua_upvalueindex(1));
 	return 1;

@@ -181,6 +181,17 @@ fails_with("unknown parameter 'vehicle.speed'", "unknown sweep key", m.sweep, m,
 fails_with("option 'every'", "bad option", m.run, m, {every = 0})
 fails_with("series", "plot without series", vbix.plot, {title = "x"})
 
+-- to-be-closed models free the engine model at once; using one afterwards is an error
+local kept
+do
+	local mc <close> = vbix.model()
+	kept = mc
+	check(#mc:modes() == 10, "a <close> model works in its block")
+end
+fails_with("the model was closed", "a closed model", function() return kept:modes() end)
+check(tostring(kept) == "vbix.model (closed)", "tostring of a closed model")
+check(getmetatable(m) == false, "the metatable is protected")
+
 -- output paths: relative, under the output directory, known extensions
 fails_with("absolute paths are not allowed", "absolute path", vbix.write_csv, "/tmp/x.csv", {"a"}, {})
 fails_with("'%.%.'", "dot-dot", vbix.write_csv, "../x.csv", {"a"}, {})
