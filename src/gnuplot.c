@@ -35,6 +35,7 @@ struct gp_session {
 	unsigned seq;  /* batch counter for the markers */
 	int timeout_ms;
 	int restarts;
+	int timed_out; /* the last call gave up waiting */
 	char last_error[256];
 };
 
@@ -278,6 +279,12 @@ void gp_set_timeout(gp_session *g, int ms)
 		g->timeout_ms = ms > 0 ? ms : GP_DEFAULT_TIMEOUT_MS;
 }
 
+/* 1 if the last plot gave up waiting for gnuplot. */
+int gp_timed_out(const gp_session *g)
+{
+	return g ? g->timed_out : 0;
+}
+
 /* The last error gnuplot reported, or "". */
 const char *gp_last_error(const gp_session *g)
 {
@@ -353,6 +360,7 @@ static int gp_exchange(gp_session *g, const gp_buf *cmd, const char *out_marker,
 {
 	size_t sent = 0;
 	long long deadline = now_ms() + g->timeout_ms;
+	g->timed_out = 0;
 	int out_done = 0, err_done = 0;
 	while (!(out_done && err_done)) {
 		struct pollfd fds[3];
@@ -372,6 +380,7 @@ static int gp_exchange(gp_session *g, const gp_buf *cmd, const char *out_marker,
 		long long left = deadline - now_ms();
 		if (left <= 0) {
 			gp_kill(g);
+			g->timed_out = 1;
 			return vbix_fail(err, VBIX_EINPUT, "gnuplot did not answer within %.1f s (stopped; it restarts on the next plot)",
 					 g->timeout_ms / 1000.0);
 		}

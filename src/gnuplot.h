@@ -33,6 +33,9 @@ int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w
  * respawned on the next call). Default 5000. */
 void gp_set_timeout(gp_session *g, int ms);
 
+/* 1 if the last plot gave up waiting for gnuplot (it was killed). */
+int gp_timed_out(const gp_session *g);
+
 /* The gist of the last error or warning gnuplot printed, or "". */
 const char *gp_last_error(const gp_session *g);
 

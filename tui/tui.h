@@ -219,6 +219,33 @@ char *tui_scenario_tail(tui_scenario *s, int lines);
 /* Stops a running scenario and frees its output. */
 void tui_scenario_free(tui_scenario *s);
 
+/* ---- export.c: plot files written in the background ---- */
+
+typedef struct {
+	pthread_t thread;
+	int started, joined;
+	atomic_int finished;
+	plot_spec spec;   /* a copy pointing into data */
+	double *data;
+	char path[256];
+	int rc;
+	vbix_error err;
+	double ms;
+} tui_export;
+
+/* Copies spec with its data and writes it to path (format from the
+ * extension) through a gnuplot of its own on a worker thread. */
+int tui_export_start(tui_export *e, const plot_spec *spec, const char *path, vbix_error *err);
+
+/* 1 while an export runs. */
+int tui_export_running(const tui_export *e);
+
+/* 1 when the export has just finished (then joined; rc, err, path set). */
+int tui_export_poll(tui_export *e);
+
+/* Waits for a running export and frees the copy. */
+void tui_export_free(tui_export *e);
+
 /* ---- app.c: the explorer's state without the terminal ---- */
 
 #define TUI_UNDO_MAX 64

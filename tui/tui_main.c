@@ -143,7 +143,8 @@ static void update_plot(tui_ui *u)
 			u->plot_text = text;
 			return;
 		}
-		u->gp_failures++;
+		/* a hung gnuplot is not waited for twice; other errors get a retry */
+		u->gp_failures = gp_timed_out(u->gp) ? GP_MAX_FAILURES : u->gp_failures + 1;
 		if (u->gp_failures >= GP_MAX_FAILURES)
 			snprintf(u->gp_why, sizeof u->gp_why, "%.300s; built-in plot (g retries)", err.msg);
 		say(u, UI_MSG_ERROR, "%s", err.msg);
@@ -180,12 +181,9 @@ static void export_plot(tui_ui *u, const char *ext)
 		say(u, UI_MSG_ERROR, "nothing to export: %s", why);
 		return;
 	}
-	if (!u->gp) {
-		gp_start(u);
-		if (!u->gp) {
-			say(u, UI_MSG_ERROR, "cannot export %s: %s", ext, u->gp_why);
-			return;
-		}
+	if (tui_export_running(&u->exp)) {
+		say(u, UI_MSG_ERROR, "an export is still running");
+		return;
 	}
 	const vbix_params *p = &a->params;
 	char title[sizeof spec.title + 200];
@@ -200,14 +198,11 @@ static void export_plot(tui_ui *u, const char *ext)
 		say(u, UI_MSG_ERROR, "no free file name for vbix-%s-NNN.%s", stem, ext);
 		return;
 	}
-	gp_set_timeout(u->gp, 10000);
 	vbix_error err;
-	if (gp_render_file(u->gp, &spec, path, 1000, 600, &err)) {
-		say(u, UI_MSG_ERROR, "export failed: %s", err.msg);
-		remove(path);
-	} else
-		say(u, UI_MSG_INFO, "wrote %s", path);
-	gp_set_timeout(u->gp, GP_TUI_TIMEOUT_MS);
+	if (tui_export_start(&u->exp, &spec, path, &err))
+		say(u, UI_MSG_ERROR, "cannot export %s: %s", ext, err.msg);
+	else
+		say(u, UI_MSG_INFO, "writing %s ...", path);
 }
 
 static void export_csv(tui_ui *u)
@@ -654,6 +649,12 @@ static int run_loop(tui_ui *u, long max_frames)
 			else
 				say(u, UI_MSG_INFO, "scenario %s finished in %.1f s", u->scen.name, u->scen.ms / 1000);
 		}
+		if (tui_export_poll(&u->exp)) {
+			if (u->exp.rc)
+				say(u, UI_MSG_ERROR, "export failed: %s", u->exp.err.msg);
+			else
+				say(u, UI_MSG_INFO, "wrote %s (%.1f s)", u->exp.path, u->exp.ms / 1000);
+		}
 		if (u->show_log && atomic_load(&u->scen.gen) != u->scen_gen)
 			u->plot_dirty = 1;
 		if (u->plot_dirty)
@@ -668,7 +669,7 @@ static int run_loop(tui_ui *u, long max_frames)
 		}
 		if (max_frames > 0 && ++frames >= max_frames)
 			return 0;
-		timeout(u->plot_busy || tui_scenario_running(&u->scen) ? 50 : 250);
+		timeout(u->plot_busy || tui_scenario_running(&u->scen) || tui_export_running(&u->exp) ? 50 : 250);
 		int ch = getch();
 		if (ch == ERR)
 			continue;
@@ -763,6 +764,7 @@ int cmd_tui(int argc, char **argv)
 	int sig = screen_pending_signal();
 	screen_end();
 	tui_scenario_free(&u->scen);
+	tui_export_free(&u->exp);
 	gp_close(u->gp);
 	free(u->plot_text);
 	tui_app_free(app);

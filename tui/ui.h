@@ -43,6 +43,7 @@ typedef struct {
 	tui_scenario scen;
 	int show_log;      /* the plot pane shows the scenario's output */
 	unsigned scen_gen; /* output generation drawn */
+	tui_export exp;    /* a PNG/SVG/PDF being written */
 	/* plot */
 	gp_session *gp;
 	char gp_why[400];  /* why gnuplot is not used, "" if it is */

@@ -101,7 +101,7 @@ ok "quantities and views cycle"
 # exports
 if [ "$MODE" = none ]; then
 	press "apt-get install gnuplot-nox" P
-	ok "PNG without gnuplot: $(row 'cannot export' | cut -c1-90)"
+	ok "PNG without gnuplot: $(row 'export failed' | cut -c1-90)"
 else
 	press "wrote vbix-bridge_disp-001.png" P
 	[ "$(head -c 4 "$WORK/vbix-bridge_disp-001.png" | tail -c 3)" = PNG ] || fail "not a PNG"
@@ -113,6 +113,22 @@ press "wrote vbix-run-001.csv" C
 head -1 "$WORK/vbix-run-001.csv" | grep -q "bridge_disp" || fail "CSV header"
 [ "$(wc -l <"$WORK/vbix-run-001.csv")" -gt 100 ] || fail "CSV too short"
 ok "CSV written"
+
+# gnuplot killed behind the explorer's back: the next plot respawns it
+if [ "$MODE" != none ]; then
+	pane=$(T list-panes -t main -F '#{pane_pid}')
+	vpid=$(pgrep -P "$pane" -x vbix | head -1)
+	gpid=$(pgrep -P "$vpid" -x gnuplot | head -1)
+	[ -n "$gpid" ] || fail "no gnuplot child"
+	kill -KILL "$gpid"
+	press "Plot 2/15" n
+	wait_for "time (s)"
+	gpid2=$(pgrep -P "$vpid" -x gnuplot | head -1)
+	[ -n "$gpid2" ] && [ "$gpid2" != "$gpid" ] || fail "gnuplot not respawned ($gpid -> $gpid2)"
+	screen | grep -q "built-in plot" && fail "fell back although gnuplot could be respawned"
+	press "Plot 1/15" N
+	ok "gnuplot killed ($gpid), respawned ($gpid2), plots continue"
+fi
 
 # help, presets, all parameters, panes, redraw
 press "vbix explorer: keys" "?"

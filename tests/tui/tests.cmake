@@ -14,5 +14,6 @@ add_test(NAME tui_cli_plot COMMAND bash ${VBIX_TUI_TESTS}/cli_plot.sh $<TARGET_F
 add_test(NAME tui_smoke COMMAND bash ${VBIX_TUI_TESTS}/smoke.sh $<TARGET_FILE:vbix>)
 add_test(NAME tui_e2e COMMAND bash ${VBIX_TUI_TESTS}/e2e.sh $<TARGET_FILE:vbix> gnuplot)
 add_test(NAME tui_e2e_no_gnuplot COMMAND bash ${VBIX_TUI_TESTS}/e2e.sh $<TARGET_FILE:vbix> none)
-set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot PROPERTIES
+add_test(NAME tui_slow_gnuplot COMMAND bash ${VBIX_TUI_TESTS}/slow_gnuplot.sh $<TARGET_FILE:vbix>)
+set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot tui_slow_gnuplot PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 180)
