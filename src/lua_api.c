@@ -695,18 +695,37 @@ static void engine_error(lua_State *L, const char *fname, const vbix_error *err)
 	luaL_error(L, "%s: %s", fname, err->msg);
 }
 
+/* What run and simulate share: the model, the options history/every and a
+ * scratch block for the histories. */
+typedef struct {
+	lua_model *lm;
+	int hist;
+	size_t every;
+	lua_scratch *s;
+} run_args;
+
+static run_args run_begin(lua_State *L, const char *fname)
+{
+	run_args a;
+	a.lm = check_model(L, 1);
+	check_opts(L, 2);
+	ctx_guard(L, ctx_of(L));
+	a.hist = opt_bool(L, 2, "history", 0);
+	a.every = (size_t)opt_int(L, 2, "every", 1, 1, 1000000, fname);
+	a.s = scratch_new(L);
+	return a;
+}
+
 /* m:run([{history = false, every = 1}]) -> the `vbix run --json` object as a
  * table (model, modes, tmd, vehicle, dt, static_deflection, daf, cases,
  * control_pct) plus history = {no_tmd = H, tmd = H} when asked */
 static int m_run(lua_State *L)
 {
-	lua_model *lm = check_model(L, 1);
-	check_opts(L, 2);
-	lua_ctx *c = ctx_of(L);
-	ctx_guard(L, c);
-	int want_hist = opt_bool(L, 2, "history", 0);
-	size_t every = (size_t)opt_int(L, 2, "every", 1, 1, 1000000, "run");
-	lua_scratch *s = scratch_new(L);
+	run_args a = run_begin(L, "run");
+	lua_model *lm = a.lm;
+	lua_scratch *s = a.s;
+	int want_hist = a.hist;
+	size_t every = a.every;
 	vbix_run_result r;
 	vbix_error err;
 	vbix_error_clear(&err);
@@ -746,14 +765,12 @@ static int m_run(lua_State *L)
  * {passage, free, overall, min_contact_force, peak_time, max_stroke, history} */
 static int m_simulate(lua_State *L)
 {
-	lua_model *lm = check_model(L, 1);
-	check_opts(L, 2);
-	lua_ctx *c = ctx_of(L);
-	ctx_guard(L, c);
+	run_args a = run_begin(L, "simulate");
+	lua_model *lm = a.lm;
+	lua_scratch *s = a.s;
 	int with_tmd = opt_bool(L, 2, "tmd", 1);
-	int want_hist = opt_bool(L, 2, "history", 0);
-	size_t every = (size_t)opt_int(L, 2, "every", 1, 1, 1000000, "simulate");
-	lua_scratch *s = scratch_new(L);
+	int want_hist = a.hist;
+	size_t every = a.every;
 	vbix_case_result res;
 	vbix_error err;
 	vbix_error_clear(&err);

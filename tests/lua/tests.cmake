@@ -89,3 +89,9 @@ add_executable(test_lua_entry ${LUA_T}/test_entry.c ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(test_lua_entry PRIVATE vbix_front vbix_engine)
 target_include_directories(test_lua_entry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME lua_entry_points COMMAND test_lua_entry ${LUA_T})
+
+# plots: text and file, and a missing gnuplot survived
+lua_expect(lua_plot 0 "^text plot: [0-9]+ characters$" "^file plot: .*/plot/mode2.svg$" "mode 2 \\*+"
+           -- ${VBIX_BIN} script ${LUA_SB}/plot.lua --out-dir ${LUA_W}/plot)
+lua_expect(lua_plot_without_gnuplot 0 "gnuplot not found.*plots are skipped" "^text plot: gnuplot is not available$"
+           "^file plot: skipped$" -- env PATH=/nonexistent ${VBIX_BIN} script ${LUA_SB}/plot.lua --out-dir ${LUA_W}/plot)
