@@ -75,9 +75,12 @@ static int script_help(const char *path)
 			printf("  %-14s %-16s %s", p->name, def, p->desc);
 			if (p->choices[0])
 				printf(" (%s)", p->choices);
-			else if (!isnan(p->min) || !isnan(p->max))
-				printf(" (range %g..%g)", isnan(p->min) ? -INFINITY : p->min,
-				       isnan(p->max) ? INFINITY : p->max);
+			else if (!isnan(p->min) && !isnan(p->max))
+				printf(" (%g..%g)", p->min, p->max);
+			else if (!isnan(p->min))
+				printf(" (>= %g)", p->min);
+			else if (!isnan(p->max))
+				printf(" (<= %g)", p->max);
 			printf("\n");
 		}
 	}
@@ -99,6 +102,7 @@ static int parse_count(const char *opt, const char *text, double lo, double hi, 
 	return 0;
 }
 
+/* vbix script: options, the base model, then lua_scenario_exec. */
 int cmd_script(int argc, char **argv)
 {
 	const char *file = NULL, *preset = NULL;

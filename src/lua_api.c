@@ -2059,6 +2059,7 @@ static int scenario_go(lua_ctx *c, const char *path, vbix_error *err)
 	return rc;
 }
 
+/* Runs one scenario in a fresh state; the context lives only for the call. */
 int lua_scenario_exec(const char *path, const lua_scenario_opts *o, vbix_error *err)
 {
 	lua_scenario_opts def;
@@ -2076,6 +2077,7 @@ int lua_scenario_exec(const char *path, const lua_scenario_opts *o, vbix_error *
 	return rc;
 }
 
+/* lua_scenario_exec with the explorer's few options. */
 int lua_scenario_run(const char *path, const vbix_params *base, lua_log_fn log, void *ctx,
 		     volatile sig_atomic_t *abort_flag, vbix_error *err)
 {
@@ -2088,6 +2090,7 @@ int lua_scenario_run(const char *path, const vbix_params *base, lua_log_fn log, 
 	return lua_scenario_exec(path, &o, err);
 }
 
+/* Runs the scenario in describe mode and copies out its declarations. */
 int lua_scenario_describe(const char *path, lua_scenario_param *params, int max, int *nparams, char *desc,
 			  size_t dsize, vbix_error *err)
 {
@@ -2111,6 +2114,7 @@ int lua_scenario_describe(const char *path, lua_scenario_param *params, int max,
 	return rc;
 }
 
+/* The source tree's scripts/ (set by the build). */
 const char *lua_scenario_dir(void)
 {
 	return VBIX_SCRIPT_DIR;
@@ -2121,6 +2125,7 @@ static int path_cmp(const void *a, const void *b)
 	return strcmp(a, b);
 }
 
+/* Lists scripts/paper and scripts/teaching. */
 int lua_scenario_list(char paths[][128], int max)
 {
 	static const char *const subdirs[] = {"paper", "teaching", NULL};

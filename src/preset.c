@@ -141,6 +141,7 @@ static int preset_set_one(vbix_params *p, const preset_entry *e, const vbix_para
 	}
 }
 
+/* Collects the table's keys, checks them all, then applies them in registry order. */
 int preset_apply_table(lua_State *L, int idx, const char *source, const char *const *skip, vbix_params *p,
 		       vbix_error *err)
 {
@@ -302,6 +303,7 @@ static sandbox *preset_eval(const char *path, vbix_error *err)
 	return sb;
 }
 
+/* Registry defaults, then the preset's table. */
 int preset_load(const char *name_or_path, vbix_params *p, vbix_error *err)
 {
 	static const char *const skip[] = {"description", NULL};
@@ -324,6 +326,7 @@ static int preset_name_cmp(const void *a, const void *b)
 	return strcmp(a, b);
 }
 
+/* The *.lua names of every preset directory, without duplicates. */
 int preset_list(char names[][64], int max)
 {
 	char buf[1024];
@@ -355,6 +358,7 @@ int preset_list(char names[][64], int max)
 	return n;
 }
 
+/* Runs the preset and reads its description field. */
 int preset_describe(const char *name_or_path, char *buf, size_t size)
 {
 	char path[1024];

@@ -23,6 +23,7 @@ struct sandbox {
 	char name[256];           /* last chunk loaded, for messages without a line */
 };
 
+/* The scenario defaults (see sandbox.h). */
 void sandbox_config_default(sandbox_config *cfg)
 {
 	memset(cfg, 0, sizeof *cfg);
@@ -53,6 +54,7 @@ static void *sb_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 	return q;
 }
 
+/* The sandbox is the allocator's user data. */
 sandbox *sandbox_of(lua_State *L)
 {
 	void *ud = NULL;
@@ -86,6 +88,7 @@ static void sb_hook(lua_State *L, lua_Debug *ar)
 	}
 }
 
+/* Raises "interrupted" once the abort flag is set. */
 void sandbox_check_abort(lua_State *L)
 {
 	sandbox *sb = sandbox_of(L);
@@ -93,6 +96,7 @@ void sandbox_check_abort(lua_State *L)
 		luaL_error(L, "interrupted");
 }
 
+/* 1 once the abort flag is set. */
 int sandbox_aborted(const sandbox *sb)
 {
 	return sb && sb->cfg.abort_flag && *sb->cfg.abort_flag;
@@ -180,6 +184,7 @@ static void sb_open_sandboxed(lua_State *L)
 	lua_pop(L, 1);
 }
 
+/* A new state with the libraries, limits and hook of cfg. */
 sandbox *sandbox_new(const sandbox_config *cfg, vbix_error *err)
 {
 	sandbox *sb = calloc(1, sizeof *sb);
@@ -215,6 +220,7 @@ sandbox *sandbox_new(const sandbox_config *cfg, vbix_error *err)
 	return sb;
 }
 
+/* Closes the state (running __gc of every object) and frees sb. */
 void sandbox_free(sandbox *sb)
 {
 	if (!sb)
@@ -225,26 +231,31 @@ void sandbox_free(sandbox *sb)
 	free(sb);
 }
 
+/* The Lua state. */
 lua_State *sandbox_lua(sandbox *sb)
 {
 	return sb->L;
 }
 
+/* 1 for a state without sandbox. */
 int sandbox_trusted(const sandbox *sb)
 {
 	return sb->cfg.trusted;
 }
 
+/* Bytes held by the state. */
 size_t sandbox_memory(const sandbox *sb)
 {
 	return sb->used;
 }
 
+/* Instructions counted by the hook. */
 unsigned long long sandbox_instructions(const sandbox *sb)
 {
 	return sb->count;
 }
 
+/* The last failure with its traceback. */
 const char *sandbox_traceback(const sandbox *sb)
 {
 	return sb->trace ? sb->trace : "";
@@ -291,6 +302,7 @@ static int sb_load_status(sandbox *sb, int st, const char *name, vbix_error *err
 	return st == LUA_ERRMEM ? VBIX_ENOMEM : VBIX_EINPUT;
 }
 
+/* Loads a file: text only in the sandbox, "#" first line skipped. */
 int sandbox_load_file(sandbox *sb, const char *path, vbix_error *err)
 {
 	snprintf(sb->name, sizeof sb->name, "%s", path);
@@ -298,6 +310,7 @@ int sandbox_load_file(sandbox *sb, const char *path, vbix_error *err)
 	return sb_load_status(sb, st, path, err);
 }
 
+/* Loads a string as the chunk "@name". */
 int sandbox_load_string(sandbox *sb, const char *text, size_t len, const char *name, vbix_error *err)
 {
 	char chunkname[260];
@@ -307,6 +320,7 @@ int sandbox_load_string(sandbox *sb, const char *text, size_t len, const char *n
 	return sb_load_status(sb, st, name, err);
 }
 
+/* lua_pcall with the traceback handler, overruns and aborts named. */
 int sandbox_call(sandbox *sb, int nargs, int nresults, vbix_error *err)
 {
 	lua_State *L = sb->L;
