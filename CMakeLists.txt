@@ -44,7 +44,7 @@ add_library(vbix_engine STATIC
 target_include_directories(vbix_engine PUBLIC src)
 # the time-stepping loops gain ~15 % from -O3 (bench/bench.c)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  target_compile_options(vbix_engine PRIVATE -O3)
+  target_compile_options(vbix_engine PRIVATE -O3 -fopenmp-simd)
 endif()
 target_link_libraries(vbix_engine PUBLIC m Threads::Threads)
 

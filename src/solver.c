@@ -27,6 +27,8 @@ typedef struct {
 	double dt, a0, a1, a2;
 	/* beam */
 	double Mq[VBIX_MAX_MODES], Cq[VBIX_MAX_MODES], Kq[VBIX_MAX_MODES], Dinv[VBIX_MAX_MODES];
+	/* Newmark right-hand side M (a0 q + a2 q' + q'') + C (a1 q + q') = ra q + rb q' + Mq q'' */
+	double ra[VBIX_MAX_MODES], rb[VBIX_MAX_MODES];
 	double phi_obs[VBIX_MAX_MODES];
 	/* lumped */
 	double Ms[MAXS], Cs[MAXS][MAXS], Einv[MAXS][MAXS];
@@ -40,6 +42,7 @@ typedef struct {
 	double y[MAXL][VBIX_MAX_MODES], W[MAXL][VBIX_MAX_MODES], DG[MAXL][VBIX_MAX_MODES];
 	double cap_tmd[MAXL][MAXL]; /* I + W DG^T among TMD links */
 	double x_ref, v_ref; /* vehicle position and speed at the current step */
+	double peak_t[2][VBIX_NPEAK]; /* when each passage / free-phase peak occurred */
 	/* state */
 	double q[VBIX_MAX_MODES], qd[VBIX_MAX_MODES], qa[VBIX_MAX_MODES];
 	double s[MAXS], sd[MAXS], sa[MAXS];
@@ -118,21 +121,15 @@ static int solve_small(int n, double a[MAXL][MAXL], double *b)
 	return 0;
 }
 
-/* Four partial sums: independent chains the CPU can overlap (strict IEEE
- * order forbids the compiler from doing this itself). */
-static double dot(int n, const double *a, const double *b)
+/* A reduction the compiler may vectorise (-fopenmp-simd): strict IEEE
+ * order would otherwise forbid it. */
+static inline __attribute__((always_inline)) double dot(int n, const double *restrict a, const double *restrict b)
 {
-	double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-	int i = 0;
-	for (; i + 3 < n; i += 4) {
-		s0 += a[i] * b[i];
-		s1 += a[i + 1] * b[i + 1];
-		s2 += a[i + 2] * b[i + 2];
-		s3 += a[i + 3] * b[i + 3];
-	}
-	for (; i < n; i++)
-		s0 += a[i] * b[i];
-	return (s0 + s1) + (s2 + s3);
+	double s = 0.0;
+#pragma omp simd reduction(+ : s)
+	for (int i = 0; i < n; i++)
+		s += a[i] * b[i];
+	return s;
 }
 
 static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
@@ -151,6 +148,8 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
 		S->Cq[j] = 2.0 * m->p.zeta * mi->omega * S->Mq[j];
 		S->Kq[j] = mi->omega * mi->omega * S->Mq[j];
 		S->Dinv[j] = 1.0 / (S->Kq[j] + S->a1 * S->Cq[j] + S->a0 * S->Mq[j]);
+		S->ra[j] = S->a0 * S->Mq[j] + S->a1 * S->Cq[j];
+		S->rb[j] = S->a2 * S->Mq[j] + S->Cq[j];
 	}
 	modes_sample(m->md, m->p.x_obs, S->phi_obs, NULL);
 
@@ -289,7 +288,7 @@ static int step(sys *S, double t)
 	double pq[VBIX_MAX_MODES], ps[MAXS], Rq[VBIX_MAX_MODES], Rs[MAXS];
 	for (int j = 0; j < n; j++) {
 		pq[j] = S->a1 * S->q[j] + S->qd[j];
-		Rq[j] = S->Mq[j] * (S->a0 * S->q[j] + S->a2 * S->qd[j] + S->qa[j]) + S->Cq[j] * pq[j];
+		Rq[j] = S->ra[j] * S->q[j] + S->rb[j] * S->qd[j] + S->Mq[j] * S->qa[j];
 	}
 	for (int i = 0; i < ns; i++) {
 		ps[i] = S->a1 * S->s[i] + S->sd[i];
@@ -300,42 +299,23 @@ static int step(sys *S, double t)
 			Rs[i] += S->Cs[i][j] * ps[j];
 
 	/* links: damping part of C p, static loads and road terms; act[] lists
-	 * the links that touch the beam this step */
+	 * the links that touch the beam this step, beam_f[] their force on it
+	 * apart from the stiffness terms kept on the left */
 	int act[MAXL], na = 0;
+	double beam_f[MAXL];
 	for (int e = 0; e < nl; e++) {
 		const link *l = &S->lk[e];
-		if (l->dof < 0) { /* bare moving force */
-			if (l->on_beam)
-				for (int j = 0; j < n; j++)
-					Rq[j] += l->load * l->g[j];
+		if (l->dof < 0) /* bare moving force */
 			continue;
-		}
 		double rel = ps[l->dof] - (l->on_beam ? dot(n, l->g, pq) : 0.0);
 		double road = l->k * l->r + l->c * l->rdot;
 		Rs[l->dof] += l->c * rel + road;
 		if (!l->on_beam)
 			continue;
+		beam_f[na] = -l->c * rel - road + l->load;
 		act[na++] = e;
-		double beam_f = -l->c * rel - road + l->load;
-		for (int j = 0; j < n; j++)
-			Rq[j] += beam_f * l->g[j];
-		if (e < S->nax)
-			for (int j = 0; j < n; j++) {
-				S->y[e][j] = S->khat[e] * l->g[j] + l->c * l->v * l->h[j];
-				S->DG[e][j] = S->Dinv[j] * l->g[j];
-			}
 	}
-	for (int a = 0; a < na && act[a] < S->nax; a++) {
-		int e = act[a];
-		for (int j = 0; j < n; j++) {
-			double w = 0.0;
-			for (int b = 0; b < na && act[b] < S->nax; b++)
-				w += S->Z[e][act[b]] * S->y[act[b]][j];
-			S->W[e][j] = w;
-		}
-	}
-
-	/* condense the lumped DOFs: Rq~ = Rq + sum_e k^_e g_e (E^-1 Rs)_d */
+	/* condense the lumped DOFs: Rq~ = Rq + sum_e (beam_f + k^_e (E^-1 Rs)_d) g_e */
 	double EinvRs[MAXS];
 	for (int i = 0; i < ns; i++) {
 		double s = 0.0;
@@ -343,11 +323,46 @@ static int step(sys *S, double t)
 			s += S->Einv[i][j] * Rs[j];
 		EinvRs[i] = s;
 	}
+	for (int e = 0; e < nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->dof < 0 && l->on_beam)
+			for (int j = 0; j < n; j++)
+				Rq[j] += l->load * l->g[j];
+	}
 	for (int a = 0; a < na; a++) {
 		int e = act[a];
-		double f = S->khat[e] * EinvRs[S->lk[e].dof];
+		const link *l = &S->lk[e];
+		double f = beam_f[a] + S->khat[e] * EinvRs[l->dof];
 		for (int j = 0; j < n; j++)
-			Rq[j] += f * S->lk[e].g[j];
+			Rq[j] += f * l->g[j];
+	}
+	/* the moving links' y = k^ g + c v h, D^-1 g and W = Z Y^T rows */
+	int nmov = 0;
+	while (nmov < na && act[nmov] < S->nax)
+		nmov++;
+	for (int a = 0; a < nmov; a++) {
+		int e = act[a];
+		const link *l = &S->lk[e];
+		for (int j = 0; j < n; j++) {
+			S->y[e][j] = S->khat[e] * l->g[j] + l->c * l->v * l->h[j];
+			S->DG[e][j] = S->Dinv[j] * l->g[j];
+		}
+	}
+	if (nmov == 1) {
+		int e = act[0];
+		double z = S->Z[e][e];
+		for (int j = 0; j < n; j++)
+			S->W[e][j] = z * S->y[e][j];
+	} else {
+		for (int a = 0; a < nmov; a++) {
+			int e = act[a];
+			for (int j = 0; j < n; j++) {
+				double w = 0.0;
+				for (int b = 0; b < nmov; b++)
+					w += S->Z[e][act[b]] * S->y[act[b]][j];
+				S->W[e][j] = w;
+			}
+		}
 	}
 
 	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T over the active links */
@@ -446,33 +461,43 @@ static double contact_force(const sys *S)
 		return 0.0;
 	if (l->dof < 0)
 		return l->load;
+	if (S->m->veh.naxles == 1) {
+		/* one axle carries everything: F_c = P - sum of the vehicle's inertia
+		 * forces (equilibrium holds exactly at every step) */
+		double f = l->load;
+		for (int i = 0; i < S->nv; i++)
+			f -= S->Ms[i] * S->sa[i];
+		return f;
+	}
 	double wc = dot(S->n, l->g, S->q);
 	double wcd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
 	return l->load + l->k * (S->s[l->dof] - wc - l->r) + l->c * (S->sd[l->dof] - wcd - l->rdot);
-}
-
-static void update_peaks(vbix_peaks *pk, const double *val)
-{
-	for (int i = 0; i < VBIX_NPEAK; i++)
-		if (fabs(val[i]) > pk->v[i])
-			pk->v[i] = fabs(val[i]);
 }
 
 static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int in_passage)
 {
 	const int n = S->n;
 	const double x = S->x_ref, v = S->v_ref;
-	double val[VBIX_NPEAK] = {dot(n, S->phi_obs, S->q), dot(n, S->phi_obs, S->qd), dot(n, S->phi_obs, S->qa)};
+	double val[VBIX_NPEAK] = {0};
+	for (int j = 0; j < n; j++) {
+		val[VBIX_BRIDGE_DISP] += S->phi_obs[j] * S->q[j];
+		val[VBIX_BRIDGE_VEL] += S->phi_obs[j] * S->qd[j];
+		val[VBIX_BRIDGE_ACC] += S->phi_obs[j] * S->qa[j];
+	}
 	if (S->nv >= 2) {
 		val[VBIX_BODY_DISP] = S->s[0], val[VBIX_BODY_VEL] = S->sd[0], val[VBIX_BODY_ACC] = S->sa[0];
 		val[VBIX_WHEEL_DISP] = S->s[1], val[VBIX_WHEEL_VEL] = S->sd[1], val[VBIX_WHEEL_ACC] = S->sa[1];
 	}
-	for (int i = 0; i < VBIX_NPEAK; i++)
-		if (fabs(val[i]) > res->overall.v[i]) {
-			res->overall.v[i] = fabs(val[i]);
-			res->peak_time[i] = t;
+	/* the overall peaks are the larger phase peaks (solver_run) */
+	vbix_peaks *pk = in_passage ? &res->passage : &res->free;
+	double *when = S->peak_t[!in_passage];
+	for (int i = 0; i < VBIX_NPEAK; i++) {
+		double a = fabs(val[i]);
+		if (a > pk->v[i]) {
+			pk->v[i] = a;
+			when[i] = t;
 		}
-	update_peaks(in_passage ? &res->passage : &res->free, val);
+	}
 	double fc = contact_force(S);
 	if (S->lk[0].on_beam && fc < res->min_contact_force)
 		res->min_contact_force = fc;
@@ -528,6 +553,11 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 			return vbix_fail(err, VBIX_ENUMERIC, "solver: singular system at t = %g s", t);
 		}
 		record(S, res, hist, t, k <= n_pass);
+	}
+	for (int i = 0; i < VBIX_NPEAK; i++) {
+		int f = res->free.v[i] > res->passage.v[i];
+		res->overall.v[i] = f ? res->free.v[i] : res->passage.v[i];
+		res->peak_time[i] = S->peak_t[f][i];
 	}
 	for (int i = 0; i < VBIX_NPEAK; i++)
 		if (!isfinite(res->overall.v[i])) {
