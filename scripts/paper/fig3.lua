@@ -62,4 +62,18 @@ vbix.printf("vbix: largest rise bridge %+.1f %%, vehicle %+.1f %%; acceleration 
 	100 * bridge, 100 * vehicle, 100 * grow(3), 100 * grow(6))
 vbix.printf("vbix: the pattern %s", (vehicle > bridge and grow(6) >= math.max(grow(4), grow(5))) and
 	"holds (vehicle > bridge, acceleration the most affected vehicle response)" or
-	"differs from the paper's (see scripts/README.md)")
+	"differs from the paper's at this speed (see scripts/README.md)")
+
+-- how the rise depends on the speed: the displacement's is steady, the accelerations' is not
+local speeds = P.fast and {40, 80, 120} or {40, 50, 60, 70, 80, 90, 100, 110, 120}
+local scan = {}
+for i, v in ipairs(speeds) do
+	local a = intact:with{vehicle = {v0 = v .. "km/h"}}:simulate{tmd = false}.overall
+	local b = cracked:with{vehicle = {v0 = v .. "km/h"}}:simulate{tmd = false}.overall
+	local function pct(k) return 100 * (b[k] / a[k] - 1) end
+	scan[i] = {v, pct("bridge_disp"), pct("bridge_acc"), pct("body_disp"), pct("body_acc")}
+end
+print()
+vbix.printf("rise of the peak with the crack (%%) against the speed:")
+vbix.print_table({"v (km/h)", "bridge_disp", "bridge_acc", "body_disp", "body_acc"}, scan,
+	{"%g", "%+.1f", "%+.1f", "%+.1f", "%+.1f"})
