@@ -116,5 +116,22 @@ do
 	if f then f:close() end
 end
 
+-- SCRIPTING.md documents every vbix function, and every method it documents exists
+do
+	local f = io.open(here .. "/../../SCRIPTING.md")
+	local doc = f and f:read("a") or ""
+	if f then f:close() end
+	check(#doc > 1000, "SCRIPTING.md is readable")
+	for name, v in pairs(vbix) do
+		check(doc:find("vbix." .. name, 1, true) ~= nil, "SCRIPTING.md documents vbix." .. name .. " (" .. type(v) .. ")")
+	end
+	local m, n = vbix.model(), 0
+	for name in doc:gmatch("`m:([%w_]+)%(") do
+		n = n + 1
+		check(type(m[name]) == "function", "documented method m:" .. name .. " exists")
+	end
+	check(n >= 15, "SCRIPTING.md documents the model methods (" .. n .. " found)")
+end
+
 print(string.format("%d passed, %d failed", passed, failed))
 if failed > 0 then error(failed .. " checks failed") end
