@@ -25,34 +25,140 @@ static double now_ms(void)
 	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
 
-/* Builds and runs p; on success replaces the app's model and results. */
+static void swap_in(tui_app *a, vbix_model *m, const vbix_run_result *r, vbix_history *hn, vbix_history *ht,
+		    int serial, double ms)
+{
+	vbix_model_free(a->model);
+	vbix_history_free(&a->hist_no);
+	vbix_history_free(&a->hist_tmd);
+	a->model = m;
+	a->res = *r;
+	a->hist_no = *hn;
+	a->hist_tmd = *ht;
+	a->res_serial = serial;
+	a->recompute_ms = ms;
+}
+
+/* Runs m (both cases with histories); 0 or an error. */
+static int run_model(vbix_model *m, vbix_run_result *r, vbix_history *hn, vbix_history *ht, vbix_error *err)
+{
+	memset(hn, 0, sizeof *hn);
+	memset(ht, 0, sizeof *ht);
+	if (vbix_run(m, r, hn, ht, err)) {
+		vbix_history_free(hn);
+		vbix_history_free(ht);
+		return err->code;
+	}
+	return 0;
+}
+
+static void *run_main(void *arg)
+{
+	tui_runjob *j = arg;
+	double t0 = now_ms();
+	j->rc = run_model(j->model, &j->res, &j->hist_no, &j->hist_tmd, &j->err);
+	j->ms = now_ms() - t0;
+	atomic_store(&j->finished, 1);
+	return NULL;
+}
+
+static int run_start(tui_app *a, vbix_model *m, int serial, vbix_error *err)
+{
+	tui_runjob *j = &a->run;
+	memset(j, 0, sizeof *j);
+	j->model = m;
+	j->serial = serial;
+	if (pthread_create(&j->thread, NULL, run_main, j) != 0) {
+		j->model = NULL;
+		vbix_model_free(m);
+		return vbix_fail(err, VBIX_ENOMEM, "cannot start a thread for the run");
+	}
+	j->started = 1;
+	return 0;
+}
+
+/* Waits for the background run and frees what it computed. */
+static void run_discard(tui_runjob *j)
+{
+	if (!j->started)
+		return;
+	pthread_join(j->thread, NULL);
+	j->started = 0;
+	vbix_model_free(j->model);
+	vbix_history_free(&j->hist_no);
+	vbix_history_free(&j->hist_tmd);
+	j->model = NULL;
+}
+
+/* Accepts p: the model is built (validating p) at once; a short run is
+ * computed at once too, a long one on the worker thread. On any error
+ * nothing changes. */
 static int recompute(tui_app *a, const vbix_params *p, vbix_error *err)
 {
 	double t0 = now_ms();
 	vbix_model *m = NULL;
 	if (vbix_model_new(p, &m, err))
 		return err->code;
-	vbix_run_result r;
-	vbix_history hn, ht;
-	memset(&hn, 0, sizeof hn);
-	memset(&ht, 0, sizeof ht);
-	if (vbix_run(m, &r, &hn, &ht, err)) {
-		vbix_history_free(&hn);
-		vbix_history_free(&ht);
-		vbix_model_free(m);
-		return err->code;
+	const vbix_kinematics *k = vbix_model_kinematics(m);
+	double steps = k->t_total / vbix_model_dt(m);
+	int serial = a->serial + 1;
+	if (!a->run.started && a->model && steps > TUI_SYNC_STEPS) {
+		if (run_start(a, m, serial, err))
+			return err->code;
+	} else if (a->run.started) {
+		/* the running one finishes first; this one waits (replacing an
+		 * older waiting change) */
+		vbix_model_free(a->next_model);
+		a->next_model = m;
+		a->next_serial = serial;
+	} else {
+		vbix_run_result r;
+		vbix_history hn, ht;
+		if (run_model(m, &r, &hn, &ht, err)) {
+			vbix_model_free(m);
+			return err->code;
+		}
+		swap_in(a, m, &r, &hn, &ht, serial, now_ms() - t0);
 	}
-	vbix_model_free(a->model);
-	vbix_history_free(&a->hist_no);
-	vbix_history_free(&a->hist_tmd);
-	a->model = m;
-	a->res = r;
-	a->hist_no = hn;
-	a->hist_tmd = ht;
 	a->params = *p;
-	a->serial++;
-	a->recompute_ms = now_ms() - t0;
+	a->serial = serial;
 	return 0;
+}
+
+/* 1 while the results lag behind the parameters. */
+int tui_app_busy(const tui_app *a)
+{
+	return a->res_serial != a->serial;
+}
+
+/* Polls the background run; 1 when results were swapped in. */
+static int poll_run(tui_app *a, int *failed, vbix_error *err)
+{
+	tui_runjob *j = &a->run;
+	if (!j->started || !atomic_load(&j->finished))
+		return 0;
+	pthread_join(j->thread, NULL);
+	j->started = 0;
+	int swapped = 0;
+	if (j->rc) {
+		*failed = 1;
+		*err = j->err;
+		vbix_model_free(j->model);
+	} else {
+		swap_in(a, j->model, &j->res, &j->hist_no, &j->hist_tmd, j->serial, j->ms);
+		swapped = 1;
+	}
+	j->model = NULL;
+	if (a->next_model) {
+		vbix_model *m = a->next_model;
+		a->next_model = NULL;
+		vbix_error e2;
+		if (run_start(a, m, a->next_serial, &e2)) {
+			*failed = 1;
+			*err = e2;
+		}
+	}
+	return swapped;
 }
 
 /* Starts the app on p (see tui.h). */
@@ -66,12 +172,17 @@ int tui_app_init(tui_app *a, const vbix_params *p, const char *preset, vbix_erro
 	a->preset_params = *p;
 	a->quant = 0;
 	a->view = PLOT_VIEW_TIME;
-	return recompute(a, p, err);
+	int rc = recompute(a, p, err);
+	a->res_serial = a->serial;
+	return rc;
 }
 
 /* Releases everything. */
 void tui_app_free(tui_app *a)
 {
+	run_discard(&a->run);
+	vbix_model_free(a->next_model);
+	a->next_model = NULL;
 	tui_job_cancel(&a->job);
 	for (int v = 0; v < PLOT_NVIEWS; v++)
 		plot_sweep_data_free(&a->sweep_data[v]);
@@ -169,11 +280,13 @@ int tui_app_undo(tui_app *a, vbix_error *err)
 	return 0;
 }
 
-/* Polls the background sweep; 1 when new results arrived. */
-int tui_app_poll(tui_app *a)
+/* Polls the background run and sweep (see tui.h). */
+int tui_app_poll(tui_app *a, int *failed, vbix_error *err)
 {
+	*failed = 0;
+	int got = poll_run(a, failed, err);
 	if (a->job_view < 0 || !tui_job_poll(&a->job))
-		return 0;
+		return got;
 	int v = a->job_view;
 	plot_sweep_data_free(&a->sweep_data[v]);
 	a->sweep_failed[v] = 0;

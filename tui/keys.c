@@ -73,7 +73,18 @@ static int bar_item(const tui_key *k, int x, tui_bar_item *item)
 	item->key[strcspn(item->key, " ")] = '\0';
 	snprintf(item->label, sizeof item->label, "%s", k->bar);
 	item->x = x;
-	return (int)strlen(item->key) + 1 + (int)strlen(item->label);
+	item->keycode = k->keys[0];
+	item->width = (int)strlen(item->key) + 1 + (int)strlen(item->label);
+	return item->width;
+}
+
+/* The key a click at column x of the bar stands for, or 0. */
+int tui_keybar_hit(const tui_bar_item *items, int n, int x)
+{
+	for (int i = 0; i < n; i++)
+		if (x >= items[i].x && x < items[i].x + items[i].width)
+			return items[i].keycode;
+	return 0;
 }
 
 /* Lays out the bottom bar within width, table order, Quit always last and

@@ -59,7 +59,7 @@ static void draw_params(tui_ui *u)
 	char val[96], line[256];
 	int sel_attr = u->focus == TUI_PANE_PARAMS ? screen_attr(&u->caps, SCREEN_SELECT) : (int)A_BOLD;
 	if (!u->all) {
-		snprintf(line, sizeof line, "Parameters  %s", u->app->preset);
+		snprintf(line, sizeof line, "Parameters  %s%s", u->app->preset, tui_app_busy(u->app) ? "  [computing]" : "");
 		pane_title(u, TUI_PANE_PARAMS, r, line);
 		for (int i = 0; i < TUI_NFRONT && i + 1 < r->h; i++) {
 			const vbix_param_info *e = tui_front_param(i);
@@ -250,9 +250,10 @@ static void draw_help(tui_ui *u)
 }
 
 /* A centred menu of n names (stride bytes apart) with sel highlighted. */
-static void draw_menu(tui_ui *u, const char *title, const char *names, size_t stride, int n, int sel)
+static void draw_menu(tui_ui *u, const char *title, const char *names, size_t stride, const char (*desc)[96], int n,
+		      int sel)
 {
-	int w = u->cols - 4 < 56 ? u->cols - 4 : 56, h = n + 2;
+	int w = u->cols - 4 < 76 ? u->cols - 4 : 76, h = n + 2;
 	if (h < 3)
 		h = 3;
 	if (h > u->lines - 2)
@@ -263,7 +264,8 @@ static void draw_menu(tui_ui *u, const char *title, const char *names, size_t st
 	put_fit(y, x + 2, w - 4, title, A_BOLD);
 	for (int i = 0; i < rows && top + i < n; i++) {
 		char line[160];
-		snprintf(line, sizeof line, "%c %s", top + i == sel ? '>' : ' ', names + (size_t)(top + i) * stride);
+		snprintf(line, sizeof line, "%c %-30s %s", top + i == sel ? '>' : ' ', names + (size_t)(top + i) * stride,
+			 desc ? desc[top + i] : "");
 		put_fit(y + 1 + i, x + 2, w - 4, line, top + i == sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
 	}
 	if (n == 0)
@@ -291,10 +293,10 @@ void ui_draw(tui_ui *u)
 	if (u->overlay == UI_HELP)
 		draw_help(u);
 	else if (u->overlay == UI_PRESETS)
-		draw_menu(u, " presets (Enter loads, Esc closes) ", u->presets[0], sizeof u->presets[0], u->npresets,
+		draw_menu(u, " presets (Enter loads, Esc closes) ", u->presets[0], sizeof u->presets[0], u->preset_desc, u->npresets,
 			  u->preset_sel);
 	else if (u->overlay == UI_SCENARIOS)
 		draw_menu(u, " scenarios (Enter runs on this case, Esc closes) ", u->scenarios[0],
-			  sizeof u->scenarios[0], u->nscenarios, u->scenario_sel);
+			  sizeof u->scenarios[0], NULL, u->nscenarios, u->scenario_sel);
 	draw_status(u);
 }

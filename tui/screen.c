@@ -120,6 +120,8 @@ int screen_begin(const screen_opts *o, screen_caps *caps, char *err, size_t size
 	intrflush(stdscr, FALSE);
 	set_escdelay(25);
 	curs_set(0);
+	mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED, NULL);
+	mouseinterval(0);
 	const char *nc = getenv("NO_COLOR");
 	if (has_colors() && !o->no_color && !(nc && nc[0])) {
 		start_color();

@@ -87,11 +87,16 @@ typedef struct {
 	int x;             /* column of the key name */
 	char key[12];      /* drawn highlighted */
 	char label[16];    /* drawn plain after the key */
+	int width;         /* of key, blank and label */
+	int keycode;       /* the key a click on the item stands for */
 } tui_bar_item;
 
 /* Lays out the bottom bar from the key table within width; returns the
  * number of items that fit. */
 int tui_keybar(int width, tui_bar_item *items, int max);
+
+/* The key a click at column x of the bar stands for, or 0. */
+int tui_keybar_hit(const tui_bar_item *items, int n, int x);
 
 /* ---- format.c ---- */
 
@@ -250,21 +255,44 @@ void tui_export_free(tui_export *e);
 
 #define TUI_UNDO_MAX 64
 #define TUI_NFRONT 5
+/* Runs of up to this many time steps are computed at once on the key press
+ * (about 10 ms for the pakrashi case); longer ones go to a worker thread. */
+#define TUI_SYNC_STEPS 40000
+
+/* One run (both cases with histories) on a worker thread. */
+typedef struct {
+	pthread_t thread;
+	int started;           /* running or not yet joined */
+	atomic_int finished;
+	vbix_model *model;     /* owned until handed over */
+	vbix_run_result res;
+	vbix_history hist_no, hist_tmd;
+	int rc;
+	vbix_error err;
+	double ms;
+	int serial;            /* the app serial of its parameters */
+} tui_runjob;
 
 typedef struct {
-	vbix_params params;          /* current case */
+	vbix_params params;          /* current case (what the panes show) */
 	vbix_params preset_params;   /* for reset */
 	char preset[128];
 	vbix_params undo[TUI_UNDO_MAX];
 	int nundo;
+	int serial;                  /* bumps on each accepted change of params */
+	/* results: for the parameters of res_serial (== serial unless a long
+	 * run is still computing in the background) */
 	vbix_model *model;           /* NULL only before the first success */
 	vbix_run_result res;
 	vbix_history hist_no, hist_tmd;
+	int res_serial;
 	double recompute_ms;
-	int serial;                  /* bumps on each successful recompute */
+	tui_runjob run;              /* the background run, if any */
+	vbix_model *next_model;      /* a change waiting for the running one */
+	int next_serial;
 	/* plot */
 	int view, quant;
-	/* sweep views: results cached per view for params_serial */
+	/* sweep views: results cached per view for serial */
 	tui_job job;
 	int job_view;                /* view the job (running or done) is for, -1 none */
 	int job_serial;              /* serial of the params it used */
@@ -273,6 +301,9 @@ typedef struct {
 	int sweep_serial[PLOT_NVIEWS]; /* serial the cached data is for, -1 none */
 	int sweep_failed[PLOT_NVIEWS];
 } tui_app;
+
+/* 1 while the results lag behind the parameters (a long run computing). */
+int tui_app_busy(const tui_app *a);
 
 /* Starts the app on p (already loaded from preset); computes the case. */
 int tui_app_init(tui_app *a, const vbix_params *p, const char *preset, vbix_error *err);
@@ -302,7 +333,8 @@ const vbix_param_info *tui_front_param(int i);
  * why). Starts or restarts the background sweep as needed. */
 int tui_app_plot(tui_app *a, plot_spec *spec, double *progress, char *why, size_t why_size);
 
-/* Polls the background sweep; returns 1 when new sweep results arrived. */
-int tui_app_poll(tui_app *a);
+/* Polls the background run and sweep; returns 1 when new results or sweep
+ * data arrived (err set and *failed = 1 if a background run failed). */
+int tui_app_poll(tui_app *a, int *failed, vbix_error *err);
 
 #endif

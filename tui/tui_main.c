@@ -230,6 +230,10 @@ static void export_csv(tui_ui *u)
 static void changed(tui_ui *u, const char *what)
 {
 	u->plot_dirty = 1;
+	if (tui_app_busy(u->app)) {
+		say(u, UI_MSG_INFO, "%s  (computing in the background ...)", what);
+		return;
+	}
 	say(u, UI_MSG_INFO, "%s  (recomputed in %.1f ms)", what, u->app->recompute_ms);
 	const char *w = vbix_model_warning(u->app->model);
 	if (w && w[0])
@@ -301,6 +305,9 @@ static void load_presets(tui_ui *u)
 {
 	u->npresets = preset_list(u->presets, UI_MAX_PRESETS);
 	u->preset_sel = 0;
+	for (int i = 0; i < u->npresets; i++)
+		if (preset_describe(u->presets[i], u->preset_desc[i], sizeof u->preset_desc[i]))
+			u->preset_desc[i][0] = '\0';
 	for (int i = 0; i < u->npresets; i++)
 		if (!strcmp(u->presets[i], u->app->preset))
 			u->preset_sel = i;
@@ -374,6 +381,40 @@ static void relayout(tui_ui *u)
 	u->plot_dirty = 1;
 }
 
+static int handle_key(tui_ui *u, int ch);
+
+/* A click: on the key bar it presses that key; on a parameter row it
+ * selects the parameter; on a pane it focuses the pane. */
+static int handle_mouse(tui_ui *u)
+{
+	MEVENT ev;
+	if (getmouse(&ev) != OK || !(ev.bstate & (BUTTON1_CLICKED | BUTTON1_PRESSED)))
+		return 0;
+	if (ev.y == u->lay.keybar.y) {
+		tui_bar_item items[32];
+		int n = tui_keybar(u->lay.keybar.w, items, 32);
+		int key = tui_keybar_hit(items, n, ev.x);
+		return key ? handle_key(u, key) : 0;
+	}
+	if (u->overlay != UI_NONE || u->input || u->lay.too_small)
+		return 0;
+	for (int p = 0; p < TUI_NPANES; p++) {
+		const tui_rect *r = &u->lay.pane[p];
+		if (ev.y < r->y || ev.y >= r->y + r->h || ev.x < r->x || ev.x >= r->x + r->w)
+			continue;
+		u->focus = p;
+		int row = ev.y - r->y - 1;
+		if (p == TUI_PANE_PARAMS && row >= 0) {
+			if (!u->all && row < TUI_NFRONT)
+				u->sel = row;
+			else if (u->all)
+				u->all_sel = u->all_top + row;
+			describe_selected(u);
+		}
+	}
+	return 0;
+}
+
 /* Handles one key; returns 1 to quit. */
 static int handle_key(tui_ui *u, int ch)
 {
@@ -381,6 +422,8 @@ static int handle_key(tui_ui *u, int ch)
 		relayout(u);
 		return 0;
 	}
+	if (ch == KEY_MOUSE)
+		return handle_mouse(u);
 	if (u->input) {
 		input_key(u, ch);
 		return 0;
@@ -616,20 +659,26 @@ static int cmp_double(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
+static void print_stats(const char *what, const double *v, int n)
+{
+	if (n == 0)
+		return;
+	double s[UI_MAX_LAT];
+	memcpy(s, v, (size_t)n * sizeof s[0]);
+	qsort(s, (size_t)n, sizeof s[0], cmp_double);
+	double sum = 0;
+	for (int i = 0; i < n; i++)
+		sum += s[i];
+	fprintf(stderr, "vbix tui: %s over %d: median %.2f ms, mean %.2f ms, p90 %.2f ms, max %.2f ms\n", what, n,
+		s[n / 2], sum / n, s[(int)(n * 0.9)], s[n - 1]);
+}
+
 static void print_timing(const tui_ui *u)
 {
-	if (u->nlat == 0) {
+	if (u->nlat == 0)
 		fprintf(stderr, "vbix tui: no key presses timed\n");
-		return;
-	}
-	double s[UI_MAX_LAT];
-	memcpy(s, u->lat, (size_t)u->nlat * sizeof s[0]);
-	qsort(s, (size_t)u->nlat, sizeof s[0], cmp_double);
-	double sum = 0;
-	for (int i = 0; i < u->nlat; i++)
-		sum += s[i];
-	fprintf(stderr, "vbix tui: key-to-screen over %d keys: median %.2f ms, mean %.2f ms, p90 %.2f ms, max %.2f ms\n",
-		u->nlat, s[u->nlat / 2], sum / u->nlat, s[(int)(u->nlat * 0.9)], s[u->nlat - 1]);
+	print_stats("key-to-screen", u->lat, u->nlat);
+	print_stats("plot renders", u->plot_lat, u->nplot);
 }
 
 static int run_loop(tui_ui *u, long max_frames)
@@ -640,8 +689,15 @@ static int run_loop(tui_ui *u, long max_frames)
 	for (;;) {
 		if (screen_pending_signal())
 			return 0;
-		if (tui_app_poll(u->app))
+		int failed = 0;
+		vbix_error perr;
+		int was_busy = tui_app_busy(u->app);
+		if (tui_app_poll(u->app, &failed, &perr))
 			u->plot_dirty = 1;
+		if (failed)
+			say(u, UI_MSG_ERROR, "the run failed: %s", perr.msg);
+		else if (was_busy && !tui_app_busy(u->app) && u->msg_kind != UI_MSG_ERROR)
+			say(u, UI_MSG_INFO, "results updated (computed in %.0f ms in the background)", u->app->recompute_ms);
 		if (tui_scenario_poll(&u->scen)) {
 			u->plot_dirty = 1;
 			if (u->scen.rc)
@@ -657,8 +713,12 @@ static int run_loop(tui_ui *u, long max_frames)
 		}
 		if (u->show_log && atomic_load(&u->scen.gen) != u->scen_gen)
 			u->plot_dirty = 1;
-		if (u->plot_dirty)
+		if (u->plot_dirty) {
+			double t0 = now_ms();
 			update_plot(u);
+			if (u->nplot < UI_MAX_LAT && !u->plot_busy)
+				u->plot_lat[u->nplot++] = now_ms() - t0;
+		}
 		ui_draw(u);
 		refresh();
 		if (key_t0 > 0) {
@@ -669,7 +729,10 @@ static int run_loop(tui_ui *u, long max_frames)
 		}
 		if (max_frames > 0 && ++frames >= max_frames)
 			return 0;
-		timeout(u->plot_busy || tui_scenario_running(&u->scen) || tui_export_running(&u->exp) ? 50 : 250);
+		timeout(u->plot_busy || tui_app_busy(u->app) || tui_scenario_running(&u->scen) ||
+				tui_export_running(&u->exp)
+			? 50
+			: 250);
 		int ch = getch();
 		if (ch == ERR)
 			continue;

@@ -36,6 +36,7 @@ typedef struct {
 	int msg_kind;
 	/* presets menu */
 	char presets[UI_MAX_PRESETS][64];
+	char preset_desc[UI_MAX_PRESETS][96];
 	int npresets, preset_sel;
 	/* scenarios menu and the running scenario */
 	char scenarios[UI_MAX_SCENARIOS][128];
@@ -57,6 +58,8 @@ typedef struct {
 	double lat[UI_MAX_LAT];
 	int nlat;
 	double last_lat;
+	double plot_lat[UI_MAX_LAT]; /* time of each plot render */
+	int nplot;
 } tui_ui;
 
 /* Entries of the full parameter list (registry order, unused extra cracks

@@ -181,7 +181,7 @@ keys q
 st=$(wait_exit 10)
 [ "$st" = 0 ] || fail "quit: exit $st"
 wait_gone "Peaks" 5
-grep -v "key-to-screen" "$WORK/stderr" | grep -q . && fail "stderr not empty"
-echo "   $(cat "$WORK/stderr")"
+grep -v -E "key-to-screen|plot renders|no key presses" "$WORK/stderr" | grep -q . && fail "stderr not empty"
+sed "s/^/   /" "$WORK/stderr"
 ok "quit: exit 0, screen restored"
 echo "e2e ($MODE): all passed"

@@ -91,6 +91,9 @@ static void test_keys(void)
 			CHECK(items[i].x > items[i - 1].x, "items in order");
 	}
 	int m80 = tui_keybar(80, items, 32);
+	CHECK(tui_keybar_hit(items, m80, items[0].x) == '?', "click on Help presses ?");
+	CHECK(tui_keybar_hit(items, m80, items[m80 - 1].x + 2) == 'q', "click on Quit presses q");
+	CHECK(tui_keybar_hit(items, m80, 79) == 0 || items[m80 - 1].x + items[m80 - 1].width > 79, "click past the bar");
 	int has_help = 0;
 	for (int i = 0; i < m80; i++)
 		has_help |= !strcmp(items[i].label, "Help");
@@ -313,7 +316,8 @@ static void test_app(void)
 		int rc = tui_app_plot(a, &s, &prog, why, sizeof why);
 		CHECK(rc == 0, "view %d starts computing", v);
 		int polls = 0;
-		while (!tui_app_poll(a) && polls < 2000) {
+		int failed = 0;
+		while (!tui_app_poll(a, &failed, &err) && polls < 2000) {
 			usleep(5000);
 			polls++;
 		}
@@ -331,6 +335,27 @@ static void test_app(void)
 	CHECK(tui_app_plot(a, &s, &prog, why, sizeof why) == 0, "new sweep after a change");
 	tui_job_cancel(&a->job);
 	a->job_view = -1;
+
+	/* a long run (15 m span: small steps) goes to the background; changes
+	 * made meanwhile queue up, the last one wins */
+	a->view = PLOT_VIEW_TIME;
+	vbix_params q = p;
+	q.L = 15;
+	q.crack[0].x = 6;
+	CHECK(tui_app_replace(a, &q, &err) == 0, "15 m span accepted: %s", err.msg);
+	int bg = tui_app_busy(a);
+	CHECK(tui_app_set(a, "vehicle.v0", "90", &err) == 0, "change while computing");
+	CHECK(tui_app_set(a, "vehicle.v0", "100", &err) == 0, "another change while computing");
+	CHECK(fabs(a->params.v0 * 3.6 - 100) < 1e-9, "params follow at once");
+	CHECK(tui_app_set(a, "crack.depth", "7", &err) != 0, "bad value refused while computing");
+	int failed = 0, polls = 0;
+	while (tui_app_busy(a) && polls++ < 4000) {
+		tui_app_poll(a, &failed, &err);
+		usleep(2000);
+	}
+	CHECK(!tui_app_busy(a) && !failed, "background run done (was busy: %d)", bg);
+	CHECK(fabs(vbix_model_params(a->model)->v0 * 3.6 - 100) < 1e-9, "results are for the last change");
+	CHECK(fabs(vbix_model_params(a->model)->L - 15) < 1e-12, "results for the 15 m span");
 	tui_app_free(a);
 	free(a);
 }
