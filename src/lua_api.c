@@ -1178,15 +1178,18 @@ static void out_path(lua_State *L, lua_ctx *c, const char *name, const char *fna
 	int w = snprintf(out, size, "%s/%s", c->out_dir, name);
 	if (w < 0 || (size_t)w >= size)
 		luaL_error(L, "%s: path too long", fname);
-	/* create the parent directories */
+	/* create the parent directories; in the sandbox no component may be a
+	 * symbolic link, so nothing is created or written outside */
 	for (char *s = out + strlen(c->out_dir) + 1; (s = strchr(s, '/')) != NULL; s++) {
+		struct stat st;
 		*s = '\0';
-		if (mkdir(out, 0777) != 0 && errno != EEXIST) {
-			int e = errno;
-			*s = '/';
-			luaL_error(L, "%s: cannot create the directory for '%s': %s", fname, name, strerror(e));
-		}
+		int is_link = !trusted && lstat(out, &st) == 0 && S_ISLNK(st.st_mode);
+		int e = is_link ? 0 : mkdir(out, 0777) != 0 && errno != EEXIST ? errno : 0;
 		*s = '/';
+		if (is_link)
+			luaL_error(L, "%s: '%s' goes through a symbolic link: not written in the sandbox", fname, name);
+		if (e)
+			luaL_error(L, "%s: cannot create the directory for '%s': %s", fname, name, strerror(e));
 	}
 	if (!trusted) {
 		char parent[PATH_MAX], real[PATH_MAX];

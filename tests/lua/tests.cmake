@@ -29,6 +29,11 @@ lua_expect(lua_sandbox_memory 5 "memory.lua: memory cap exceeded \\(64 MiB\\)"
            -- ${VBIX_BIN} script ${LUA_SB}/memory.lua --max-memory 64)
 lua_expect(lua_sandbox_write_absolute 5 "write_abs.lua:1: vbix.write_csv: '/tmp/vbix-escape.csv': absolute paths are not allowed"
            -- ${VBIX_BIN} script ${LUA_SB}/write_abs.lua)
+add_test(NAME lua_make_symlink COMMAND ln -sfn ${CMAKE_CURRENT_BINARY_DIR} ${LUA_W}/link)
+set_tests_properties(lua_make_symlink PROPERTIES FIXTURES_SETUP lua_symlink)
+lua_expect(lua_sandbox_symlink 5 "write_link.lua:2: vbix.write_csv: 'link/vbix-escape.csv' goes through a symbolic link"
+           -- ${VBIX_BIN} script ${LUA_SB}/write_link.lua --out-dir ${LUA_W})
+set_tests_properties(lua_sandbox_symlink PROPERTIES FIXTURES_REQUIRED lua_symlink)
 add_test(NAME lua_make_binary_chunk
          COMMAND ${VBIX_BIN} script --trust ${LUA_SB}/make_binary.lua -- ${LUA_W}/chunk.luac)
 set_tests_properties(lua_make_binary_chunk PROPERTIES FIXTURES_SETUP lua_binary_chunk)
