@@ -1693,59 +1693,101 @@ static void read_decl(lua_State *L, int i, lua_scenario_param *d)
 	lua_settop(L, t);
 }
 
-/* Pushes the value of declaration d (from --set, else the default). */
-static void push_decl_value(lua_State *L, const lua_scenario_param *d, const char *text)
+/* A value of a declared parameter, parsed from text. */
+typedef struct {
+	int boolean;
+	double num;
+} decl_value;
+
+static int decl_choice_ok(const char *choices, const char *src)
 {
-	const char *src = text ? text : d->def;
-	const char *what = text ? "--set" : "default";
+	size_t n = strlen(src);
+	for (const char *p = choices; *p;) {
+		const char *bar = strchr(p, '|');
+		size_t len = bar ? (size_t)(bar - p) : strlen(p);
+		if (len == n && !strncmp(p, src, n))
+			return 1;
+		p = bar ? bar + 1 : p + len;
+	}
+	return 0;
+}
+
+/* Parses src as a value of d; on failure writes "name=src: why" to msg. */
+static int decl_parse(const lua_scenario_param *d, const char *src, decl_value *v, char *msg, size_t size)
+{
+	static const char *const on[] = {"true", "on", "yes", "1"}, *const off[] = {"false", "off", "no", "0"};
 	char *end;
 	switch (d->type) {
 	case LUA_SP_BOOL:
-		if (!strcmp(src, "true") || !strcmp(src, "on") || !strcmp(src, "yes") || !strcmp(src, "1"))
-			lua_pushboolean(L, 1);
-		else if (!strcmp(src, "false") || !strcmp(src, "off") || !strcmp(src, "no") || !strcmp(src, "0"))
-			lua_pushboolean(L, 0);
-		else
-			luaL_error(L, "%s %s=%s: allowed true|false", what, d->name, src);
-		return;
-	case LUA_SP_STRING:
-		if (d->choices[0]) {
-			size_t n = strlen(src);
-			const char *p = d->choices;
-			int ok = 0;
-			while (*p && !ok) {
-				const char *bar = strchr(p, '|');
-				size_t len = bar ? (size_t)(bar - p) : strlen(p);
-				ok = len == n && !strncmp(p, src, n);
-				p = bar ? bar + 1 : p + len;
+		for (int i = 0; i < 4; i++) {
+			if (!strcmp(src, on[i]) || !strcmp(src, off[i])) {
+				v->boolean = !strcmp(src, on[i]);
+				return 0;
 			}
-			if (!ok)
-				luaL_error(L, "%s %s=%s: allowed %s", what, d->name, src, d->choices);
 		}
-		lua_pushstring(L, src);
-		return;
-	default: {
-		errno = 0;
-		double v = strtod(src, &end);
+		snprintf(msg, size, "%s=%s: allowed true|false", d->name, src);
+		return -1;
+	case LUA_SP_STRING:
+		if (d->choices[0] && !decl_choice_ok(d->choices, src)) {
+			snprintf(msg, size, "%s=%s: allowed %s", d->name, src, d->choices);
+			return -1;
+		}
+		return 0;
+	default:
+		v->num = strtod(src, &end);
 		/* the declared unit may be repeated: --set speed=100km/h */
 		while (*end == ' ')
 			end++;
 		if (*end && d->unit[0] && !strcmp(end, d->unit))
 			end += strlen(end);
-		if (end == src || *end || !isfinite(v))
-			luaL_error(L, "%s %s=%s: not a number%s%s", what, d->name, src, d->unit[0] ? " in " : "", d->unit);
-		if ((!isnan(d->min) && v < d->min) || (!isnan(d->max) && v > d->max))
-			luaL_error(L, "%s %s=%s: allowed [%f, %f] %s", what, d->name, src, isnan(d->min) ? -HUGE_VAL : d->min,
-				   isnan(d->max) ? HUGE_VAL : d->max, d->unit);
-		if (d->type == LUA_SP_INTEGER) {
-			if (v != floor(v) || fabs(v) > 9e15)
-				luaL_error(L, "%s %s=%s: an integer is needed", what, d->name, src);
-			lua_pushinteger(L, (lua_Integer)v);
-		} else {
-			lua_pushnumber(L, v);
+		if (end == src || *end || !isfinite(v->num)) {
+			snprintf(msg, size, "%s=%s: not a number%s%s", d->name, src, d->unit[0] ? " in " : "", d->unit);
+			return -1;
 		}
-		return;
+		if ((!isnan(d->min) && v->num < d->min) || (!isnan(d->max) && v->num > d->max)) {
+			snprintf(msg, size, "%s=%s: allowed [%g, %g]%s%s", d->name, src, isnan(d->min) ? -HUGE_VAL : d->min,
+				 isnan(d->max) ? HUGE_VAL : d->max, d->unit[0] ? " " : "", d->unit);
+			return -1;
+		}
+		if (d->type == LUA_SP_INTEGER && (v->num != floor(v->num) || fabs(v->num) > 9e15)) {
+			snprintf(msg, size, "%s=%s: an integer is needed", d->name, src);
+			return -1;
+		}
+		return 0;
 	}
+}
+
+/* decl_parse for the explorer's editor. */
+int lua_scenario_check(const lua_scenario_param *p, const char *text, vbix_error *err)
+{
+	decl_value v;
+	char msg[300];
+	if (decl_parse(p, text, &v, msg, sizeof msg) != 0)
+		return vbix_fail(err, VBIX_EINPUT, "%s", msg);
+	return VBIX_OK;
+}
+
+/* Pushes the value of declaration d (from --set, else the default). */
+static void push_decl_value(lua_State *L, const lua_scenario_param *d, const char *text)
+{
+	const char *src = text ? text : d->def;
+	decl_value v;
+	char msg[300];
+	if (decl_parse(d, src, &v, msg, sizeof msg) != 0)
+		luaL_error(L, "%s %s", text ? "--set" : "default", msg);
+	switch (d->type) {
+	case LUA_SP_BOOL:
+		lua_pushboolean(L, v.boolean);
+		break;
+	case LUA_SP_STRING:
+		lua_pushstring(L, src);
+		break;
+	case LUA_SP_INTEGER:
+		lua_pushinteger(L, (lua_Integer)v.num);
+		break;
+	default:
+		lua_pushnumber(L, v.num);
+		break;
 	}
 }
 
@@ -2094,6 +2136,21 @@ int lua_scenario_run(const char *path, const vbix_params *base, lua_log_fn log, 
 }
 
 /* Runs the scenario in describe mode and copies out its declarations. */
+/* lua_scenario_exec with the declared parameters' values. */
+int lua_scenario_run_sets(const char *path, const vbix_params *base, const char *const *sets, int nsets,
+			  lua_log_fn log, void *ctx, volatile sig_atomic_t *abort_flag, vbix_error *err)
+{
+	lua_scenario_opts o;
+	memset(&o, 0, sizeof o);
+	o.base = base;
+	o.sets = sets;
+	o.nsets = nsets;
+	o.log = log;
+	o.log_ctx = ctx;
+	o.abort_flag = abort_flag;
+	return lua_scenario_exec(path, &o, err);
+}
+
 int lua_scenario_describe(const char *path, lua_scenario_param *params, int max, int *nparams, char *desc,
 			  size_t dsize, vbix_error *err)
 {

@@ -62,6 +62,15 @@ int lua_scenario_exec(const char *path, const lua_scenario_opts *o, vbix_error *
 int lua_scenario_run(const char *path, const vbix_params *base, lua_log_fn log, void *ctx,
 		     volatile sig_atomic_t *abort_flag, vbix_error *err);
 
+/* lua_scenario_run with values for the declared parameters ("name=value",
+ * as --set): what the explorer uses after editing them. */
+int lua_scenario_run_sets(const char *path, const vbix_params *base, const char *const *sets, int nsets,
+			  lua_log_fn log, void *ctx, volatile sig_atomic_t *abort_flag, vbix_error *err);
+
+/* Checks text as a value of the declared parameter p (what --set would
+ * accept: its type, unit, range or choices); err names the reason. */
+int lua_scenario_check(const lua_scenario_param *p, const char *text, vbix_error *err);
+
 /* Reads the parameters a scenario declares (it runs the script up to its
  * vbix.params call, with output and engine calls disabled). Fills up to
  * max entries of params, *nparams, and desc with the scenario's

@@ -57,6 +57,22 @@ int main(int argc, char **argv)
 	CHECK(lua_scenario_run(path, &base, collect, &log, &stop, &err) == VBIX_OK, "run base.lua: %s", err.msg);
 	CHECK(strstr(log.text, "L\t15") != NULL, "the base model reaches vbix.model(): %s", log.text);
 
+	/* edited values of the declared parameters: checked, then run */
+	snprintf(path, sizeof path, "%s/sandbox/params.lua", dir);
+	CHECK(lua_scenario_describe(path, params, LUA_SCENARIO_MAX_PARAMS, &n, desc, sizeof desc, &err) == VBIX_OK,
+	      "describe params.lua again");
+	CHECK(lua_scenario_check(&params[0], "120", &err) == VBIX_OK, "speed=120 is accepted");
+	CHECK(lua_scenario_check(&params[0], "120km/h", &err) == VBIX_OK, "speed=120km/h is accepted");
+	CHECK(lua_scenario_check(&params[0], "fast", &err) != VBIX_OK && strstr(err.msg, "not a number in km/h"),
+	      "speed=fast is refused: %s", err.msg);
+	CHECK(lua_scenario_check(&params[0], "12.5", &err) != VBIX_OK && strstr(err.msg, "integer"),
+	      "speed=12.5 is refused (integer default): %s", err.msg);
+	const char *sets[] = {"speed=120"};
+	log.text[0] = '\0';
+	CHECK(lua_scenario_run_sets(path, NULL, sets, 1, collect, &log, &stop, &err) == VBIX_OK, "run with speed=120: %s",
+	      err.msg);
+	CHECK(strstr(log.text, "speed\t120") != NULL, "the edited value reaches the script: %s", log.text);
+
 	/* an error is returned, not fatal */
 	log.text[0] = '\0';
 	snprintf(path, sizeof path, "%s/sandbox/error.lua", dir);
