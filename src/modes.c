@@ -44,10 +44,9 @@ static void make_layout(const modes_beam *b, layout *lo)
 }
 
 /* Scaled k-th derivative basis values (Phi^(k) / lambda^k) at local s. */
-static void basis(double lambda, double len, double s, int k, double out[4])
+/* The k-th derivative pattern of (sin, cos, e1, e2) values. */
+static void pattern(double sn, double cs, double e1, double e2, int k, double out[4])
 {
-	double sn = sin(lambda * s), cs = cos(lambda * s);
-	double e1 = exp(-lambda * s), e2 = exp(-lambda * (len - s));
 	switch (k & 3) {
 	case 0:
 		out[0] = sn, out[1] = cs, out[2] = e1, out[3] = e2;
@@ -64,27 +63,58 @@ static void basis(double lambda, double len, double s, int k, double out[4])
 	}
 }
 
+static void basis(double lambda, double len, double s, int k, double out[4])
+{
+	pattern(sin(lambda * s), cos(lambda * s), exp(-lambda * s), exp(-lambda * (len - s)), k, out);
+}
+
+/* Basis values at the two ends of each segment: one sin, cos and exp each. */
+typedef struct {
+	double sn[MODES_MAX_SEG], cs[MODES_MAX_SEG], ex[MODES_MAX_SEG];
+} seg_ends;
+
+static void ends(const layout *lo, double lambda, seg_ends *se)
+{
+	for (int s = 0; s < lo->nseg; s++) {
+		double len = lo->xs[s + 1] - lo->xs[s];
+		se->sn[s] = sin(lambda * len);
+		se->cs[s] = cos(lambda * len);
+		se->ex[s] = exp(-lambda * len);
+	}
+}
+
+static void at_start(const seg_ends *se, int s, int k, double out[4])
+{
+	pattern(0.0, 1.0, 1.0, se->ex[s], k, out);
+}
+
+static void at_end(const seg_ends *se, int s, int k, double out[4])
+{
+	pattern(se->sn[s], se->cs[s], se->ex[s], 1.0, k, out);
+}
+
 /* Builds the boundary and crack conditions as an N x N matrix, N = 4 nseg. */
 static int build_matrix(const layout *lo, double lambda, double *a)
 {
 	const int N = 4 * lo->nseg;
 	double v[4], w[4];
 	int row = 0;
+	seg_ends se;
 
+	ends(lo, lambda, &se);
 	memset(a, 0, sizeof(double) * N * N);
 	/* left support: Phi = Phi'' = 0 */
 	for (int k = 0; k <= 2; k += 2, row++) {
-		basis(lambda, lo->xs[1] - lo->xs[0], 0.0, k, v);
+		at_start(&se, 0, k, v);
 		memcpy(a + row * N, v, sizeof v);
 	}
 	for (int c = 1; c < lo->nseg; c++) {
-		double lenl = lo->xs[c] - lo->xs[c - 1], lenr = lo->xs[c + 1] - lo->xs[c];
 		int colL = 4 * (c - 1), colR = 4 * c;
 		/* Phi, Phi'' and Phi''' continuous */
 		static const int ks[3] = {0, 2, 3};
 		for (int i = 0; i < 3; i++, row++) {
-			basis(lambda, lenl, lenl, ks[i], v);
-			basis(lambda, lenr, 0.0, ks[i], w);
+			at_end(&se, c - 1, ks[i], v);
+			at_start(&se, c, ks[i], w);
 			for (int q = 0; q < 4; q++) {
 				a[row * N + colL + q] = -v[q];
 				a[row * N + colR + q] = w[q];
@@ -93,9 +123,9 @@ static int build_matrix(const layout *lo, double lambda, double *a)
 		/* slope jump: Phi_R' - Phi_L' = theta L Phi_L'', scaled by 1/(1 + theta L lambda) */
 		double tl = lo->theta[c] * lo->L * lambda, sc = 1.0 / (1.0 + tl);
 		double d2[4];
-		basis(lambda, lenl, lenl, 1, v);
-		basis(lambda, lenl, lenl, 2, d2);
-		basis(lambda, lenr, 0.0, 1, w);
+		at_end(&se, c - 1, 1, v);
+		at_end(&se, c - 1, 2, d2);
+		at_start(&se, c, 1, w);
 		for (int q = 0; q < 4; q++) {
 			a[row * N + colL + q] = sc * (-v[q] - tl * d2[q]);
 			a[row * N + colR + q] = sc * w[q];
@@ -103,9 +133,8 @@ static int build_matrix(const layout *lo, double lambda, double *a)
 		row++;
 	}
 	/* right support */
-	double len = lo->xs[lo->nseg] - lo->xs[lo->nseg - 1];
 	for (int k = 0; k <= 2; k += 2, row++) {
-		basis(lambda, len, len, k, v);
+		at_end(&se, lo->nseg - 1, k, v);
 		memcpy(a + row * N + 4 * (lo->nseg - 1), v, sizeof v);
 	}
 	return N;
@@ -356,19 +385,29 @@ static int build_table(modes *md)
 	if (!md->tab)
 		return VBIX_ENOMEM;
 	for (int s = 0; s < md->nseg; s++) {
-		double len = md->xs[s + 1] - md->xs[s];
-		for (int i = 0; i <= md->nint[s]; i++) {
-			double loc = i * md->hs[s];
-			double *row = md->tab + (size_t)(md->first[s] + i) * 3 * n;
-			for (int j = 0; j < n; j++) {
-				const double *c = md->coef[j][s];
-				double l = md->lambda[j], scale = 1.0;
-				for (int k = 0; k < 3; k++) {
-					double v[4];
-					basis(l, len, loc, k, v);
-					row[k * n + j] = scale * (c[0] * v[0] + c[1] * v[1] + c[2] * v[2] + c[3] * v[3]);
-					scale *= l;
+		double len = md->xs[s + 1] - md->xs[s], h = md->hs[s];
+		for (int j = 0; j < n; j++) {
+			/* march along the nodes by rotation and scaling: no
+			 * transcendental per node (drift ~ nodes x 1e-16) */
+			const double *c = md->coef[j][s];
+			double l = md->lambda[j];
+			double cr = cos(l * h), sr = sin(l * h), f1 = exp(-l * h);
+			double sn = 0.0, cs = 1.0, e1 = 1.0, e2 = exp(-l * len);
+			for (int i = 0; i <= md->nint[s]; i++) {
+				if (i == md->nint[s]) { /* land exactly on the far end */
+					sn = sin(l * len), cs = cos(l * len), e1 = exp(-l * len), e2 = 1.0;
 				}
+				double *row = md->tab + (size_t)(md->first[s] + i) * 3 * n;
+				double as = c[0] * sn, ac = c[0] * cs, bs = c[1] * sn, bc = c[1] * cs;
+				double ce = c[2] * e1, de = c[3] * e2;
+				row[j] = as + bc + ce + de;
+				row[n + j] = l * (ac - bs - ce + de);
+				row[2 * n + j] = l * l * (-as - bc + ce + de);
+				double sn2 = sn * cr + cs * sr;
+				cs = cs * cr - sn * sr;
+				sn = sn2;
+				e1 *= f1;
+				e2 = f1 > 0 ? e2 / f1 : 1.0;
 			}
 		}
 	}
@@ -438,7 +477,9 @@ int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err)
 	}
 
 	int ok = 0;
-	for (int sub = 16 * (1 + beam->ncracks); sub <= 2048 && !ok; sub *= 2)
+	/* a coarse grid first: any skipped pair of roots breaks the interlacing
+	 * check, and the grid is refined */
+	for (int sub = 4 * (1 + beam->ncracks); sub <= 2048 && !ok; sub *= 2)
 		ok = find_roots(&lo, n, sub, md->lambda) == n && roots_plausible(&lo, n, md->lambda);
 	if (!ok) {
 		modes_free(md);
