@@ -2126,16 +2126,9 @@ int lua_scenario_exec(const char *path, const lua_scenario_opts *o, vbix_error *
 int lua_scenario_run(const char *path, const vbix_params *base, lua_log_fn log, void *ctx,
 		     volatile sig_atomic_t *abort_flag, vbix_error *err)
 {
-	lua_scenario_opts o;
-	memset(&o, 0, sizeof o);
-	o.base = base;
-	o.log = log;
-	o.log_ctx = ctx;
-	o.abort_flag = abort_flag;
-	return lua_scenario_exec(path, &o, err);
+	return lua_scenario_run_sets(path, base, NULL, 0, log, ctx, abort_flag, err);
 }
 
-/* Runs the scenario in describe mode and copies out its declarations. */
 /* lua_scenario_exec with the declared parameters' values. */
 int lua_scenario_run_sets(const char *path, const vbix_params *base, const char *const *sets, int nsets,
 			  lua_log_fn log, void *ctx, volatile sig_atomic_t *abort_flag, vbix_error *err)
