@@ -16,8 +16,11 @@ echo "   built-in plot after $(( $(ms) - t0 )) ms"
 t0=$(ms)
 keys "+"
 wait_for "crack depth (CDR)  0.01"
+wait_for "recomputed"
 dt=$(( $(ms) - t0 ))
-[ "$dt" -lt 300 ] || fail "key took $dt ms with a hung gnuplot"
+# gnuplot is not waited for a second time: no new timeout message
+screen | grep -q "did not answer" && fail "the key waited for the hung gnuplot again"
+[ "$dt" -lt 3000 ] || fail "key took $dt ms with a hung gnuplot"
 ok "hung gnuplot: built-in plot, key answered in $dt ms"
 keys g
 wait_for "did not answer"
