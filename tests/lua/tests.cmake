@@ -41,7 +41,7 @@ lua_expect(lua_sandbox_binary_chunk 5 "chunk.luac: binary chunks are not allowed
            -- ${VBIX_BIN} script ${LUA_W}/chunk.luac)
 set_tests_properties(lua_sandbox_binary_chunk PROPERTIES FIXTURES_REQUIRED lua_binary_chunk)
 lua_expect(lua_trust_lifts_sandbox 0 "^pwned$" -- ${VBIX_BIN} script --trust ${LUA_SB}/os_execute.lua)
-add_test(NAME lua_sigint COMMAND sh ${LUA_T}/sigint.sh ${VBIX_BIN} ${LUA_SB}/loop.lua)
+add_test(NAME lua_sigint COMMAND sh ${LUA_T}/sigint.sh ${VBIX_BIN} ${LUA_SB}/spin.lua)
 
 # errors: file:line, traceback, argument errors
 lua_expect(lua_error_traceback 5 "error.lua:2: bad thing" "stack traceback:" "error.lua:3: in local 'outer'"
