@@ -236,6 +236,10 @@ int cmd_run(int argc, char **argv)
 		return error_out("run", &err);
 	}
 	rc = VBIX_EXIT_OK;
+	if (json && vbix_run_intact(m, &r, &err)) {
+		vbix_model_free(m);
+		return error_out("run", &err);
+	}
 	if (json) {
 		report_run_json(stdout, m, &r);
 	} else if (want_hist) {

@@ -165,6 +165,14 @@ static void cases_and_control(FILE *f, const vbix_run_result *r)
 		fputs("null", f);
 }
 
+static void normalised(FILE *f, const vbix_peaks *p, const vbix_peaks *ref)
+{
+	vbix_peaks n;
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		n.v[i] = ref->v[i] > 0 ? p->v[i] / ref->v[i] : 0.0;
+	report_peaks_json(f, &n);
+}
+
 void report_run_json(FILE *f, const vbix_model *m, const vbix_run_result *r)
 {
 	const vbix_kinematics *k = vbix_model_kinematics(m);
@@ -191,6 +199,16 @@ void report_run_json(FILE *f, const vbix_model *m, const vbix_run_result *r)
 	key_number(f, "daf", r->no_tmd.passage.v[VBIX_BRIDGE_DISP] / vbix_model_static_deflection(m), 0);
 	fputs(",\n \"cases\": ", f);
 	cases_and_control(f, r);
+	if (r->has_intact) {
+		/* peaks over those of the intact beam without TMD */
+		fputs(",\n \"normalised\": {\"no_tmd\": ", f);
+		normalised(f, &r->no_tmd.overall, &r->intact);
+		if (r->has_tmd) {
+			fputs(", \"tmd\": ", f);
+			normalised(f, &r->tmd.overall, &r->intact);
+		}
+		fputc('}', f);
+	}
 	fputs("}\n", f);
 }
 

@@ -40,3 +40,23 @@ int vbix_run(const vbix_model *m, vbix_run_result *res, vbix_history *hist_no, v
 	control(&res->no_tmd.overall, &res->tmd.overall, &res->control_overall);
 	return VBIX_OK;
 }
+
+int vbix_run_intact(const vbix_model *m, vbix_run_result *res, vbix_error *err)
+{
+	vbix_params p = *vbix_model_params(m);
+	for (int k = 0; k < VBIX_MAX_CRACKS; k++)
+		p.crack[k].depth = 0.0;
+	p.dt = NAN; /* the intact beam's own step */
+	vbix_model *intact;
+	int rc = vbix_model_new(&p, &intact, err);
+	if (rc)
+		return rc;
+	vbix_case_result c;
+	rc = solver_run(intact, 0, &c, NULL, err);
+	vbix_model_free(intact);
+	if (rc)
+		return rc;
+	res->intact = c.overall;
+	res->has_intact = 1;
+	return VBIX_OK;
+}

@@ -44,6 +44,10 @@ typedef struct {
 	int has_tmd;
 	/* 100 (peak_without - peak_with) / peak_without; 0 when the peak without is 0 */
 	vbix_peaks control_passage, control_free, control_overall;
+	/* overall peaks of the intact beam without TMD, same vehicle (the
+	 * paper's normalisation); valid when has_intact (vbix_run_intact) */
+	vbix_peaks intact;
+	int has_intact;
 } vbix_run_result;
 
 /* Time histories: one row per step, columns named with units. Columns are
@@ -74,5 +78,9 @@ int vbix_simulate(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix
  * computes the control percentages. hist_no/hist_tmd may be NULL. */
 int vbix_run(const vbix_model *m, vbix_run_result *res, vbix_history *hist_no, vbix_history *hist_tmd,
 	     vbix_error *err);
+
+/* Fills res->intact with the overall peaks of the same case on the intact
+ * beam without TMD (every crack depth set to 0). */
+int vbix_run_intact(const vbix_model *m, vbix_run_result *res, vbix_error *err);
 
 #endif

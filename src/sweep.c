@@ -27,7 +27,7 @@ static const char *unit_suffix(const char *text)
 static int parse_part(const vbix_param_info *e, const char *part, const char *unit, double span, double *out,
 		      vbix_error *err)
 {
-	char buf[96];
+	char buf[1100];
 	if (*unit && !*unit_suffix(part))
 		snprintf(buf, sizeof buf, "%s%s", part, unit);
 	else
@@ -93,7 +93,7 @@ int vbix_sweep_axis_parse(const char *key, const char *text, double span, vbix_s
 	vbix_params_default(&scratch);
 	scratch.L = span;
 	for (char *tok = strtok(work, ","); tok; tok = strtok(NULL, ",")) {
-		char buf[96];
+		char buf[sizeof work + 16];
 		if (*unit && !*unit_suffix(tok))
 			snprintf(buf, sizeof buf, "%s%s", tok, unit);
 		else
