@@ -206,6 +206,15 @@ static void push_peaks(lua_State *L, const vbix_peaks *p)
 		set_num(L, vbix_peak_names[i], p->v[i]);
 }
 
+/* Pushes p / ref peak by peak (0 where ref is 0). */
+static void push_normalised(lua_State *L, const vbix_peaks *p, const vbix_peaks *ref)
+{
+	vbix_peaks n;
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		n.v[i] = ref->v[i] > 0 ? p->v[i] / ref->v[i] : 0.0;
+	push_peaks(L, &n);
+}
+
 static void push_case(lua_State *L, const vbix_case_result *c)
 {
 	lua_createtable(L, 0, 6);
@@ -729,7 +738,8 @@ static int m_run(lua_State *L)
 	vbix_run_result r;
 	vbix_error err;
 	vbix_error_clear(&err);
-	if (vbix_run(lm->m, &r, want_hist ? &s->hist[0] : NULL, want_hist ? &s->hist[1] : NULL, &err) != VBIX_OK)
+	if (vbix_run(lm->m, &r, want_hist ? &s->hist[0] : NULL, want_hist ? &s->hist[1] : NULL, &err) != VBIX_OK ||
+	    vbix_run_intact(lm->m, &r, &err) != VBIX_OK)
 		engine_error(L, "run", &err);
 	sandbox_check_abort(L);
 
@@ -747,6 +757,17 @@ static int m_run(lua_State *L)
 	set_num(L, "static_deflection", vbix_model_static_deflection(m));
 	set_num(L, "daf", r.no_tmd.passage.v[VBIX_BRIDGE_DISP] / vbix_model_static_deflection(m));
 	set_cases(L, &r);
+	if (r.has_intact) {
+		/* the paper's normalisation: over the intact beam's peaks without TMD */
+		lua_createtable(L, 0, 2);
+		push_normalised(L, &r.no_tmd.overall, &r.intact);
+		lua_setfield(L, -2, "no_tmd");
+		if (r.has_tmd) {
+			push_normalised(L, &r.tmd.overall, &r.intact);
+			lua_setfield(L, -2, "tmd");
+		}
+		lua_setfield(L, -2, "normalised");
+	}
 	if (want_hist) {
 		lua_createtable(L, 0, 2);
 		push_history(L, &s->hist[0], every);
@@ -1899,6 +1920,18 @@ static const char lua_prelude[] =
 	"  local m = 0\n"
 	"  for _, v in ipairs(a) do m = math.max(m, math.abs(v)) end\n"
 	"  return m\n"
+	"end\n"
+	"-- a history of run/simulate as CSV, one column per quantity, units in the header\n"
+	"function vbix.write_history(path, h)\n"
+	"  if type(h) ~= 'table' or type(h.columns) ~= 'table' then fail('write_history', 2, 'a history expected') end\n"
+	"  local header, rows = {}, {}\n"
+	"  for j, name in ipairs(h.columns) do header[j] = name .. ' (' .. h.units[name] .. ')' end\n"
+	"  for i = 1, h.n do\n"
+	"    local r = {}\n"
+	"    for j, name in ipairs(h.columns) do r[j] = h[name][i] end\n"
+	"    rows[i] = r\n"
+	"  end\n"
+	"  return vbix.write_csv(path, header, rows)\n"
 	"end\n"
 	"-- prints rows under a header, columns aligned; numbers with fmt (default %.4g)\n"
 	"function vbix.print_table(header, rows, fmt)\n"

@@ -111,6 +111,16 @@ do
 	local j = f and json.decode(f:read("a")) or {}
 	if f then f:close() end
 	check(j.n == 3 and j.list[2] == 2.5 and j.name == "x" and j.nested.ok == true, "JSON content")
+	f = io.open(dir .. "/history.csv")
+	local head = f and f:read("l") or ""
+	local nlines = 0
+	if f then
+		for _ in f:lines() do nlines = nlines + 1 end
+		f:close()
+	end
+	check(head:find("^t %(s%),x_v %(m%),v_v %(m/s%),bridge_disp %(m%)") ~= nil and head:find("mode2_disp %(m%)$") ~= nil,
+		"history CSV header: " .. head)
+	check(nlines > 10, "history CSV rows: " .. nlines)
 	f = io.open(dir .. "/note.md")
 	check(f and f:read("a") == "# note\n", "text content")
 	if f then f:close() end

@@ -130,6 +130,13 @@ local i = math.floor(H.n / 2)
 local sum = 0
 for j = 1, 10 do sum = sum + H["mode" .. j .. "_disp"][i] end
 close(sum, H.bridge_disp[i], 1e-9, "sum of mode contributions")
+close(r.normalised.no_tmd.bridge_disp, 1, 1e-12, "normalised: the intact case over itself")
+local rc3 = mc:run()
+local intact_peak = mc:with{crack = {depth = 0}}:simulate{tmd = false}.overall
+close(rc3.normalised.no_tmd.body_acc, rc3.cases.no_tmd.overall.body_acc / intact_peak.body_acc, 1e-12,
+	"normalised: cracked over intact, no TMD")
+close(rc3.normalised.tmd.bridge_acc, rc3.cases.tmd.overall.bridge_acc / intact_peak.bridge_acc, 1e-12,
+	"normalised: cracked with TMD over intact without")
 local coarse = m:run{history = true, every = 10}
 check(coarse.history.no_tmd.n == math.ceil(H.n / 10), "every = 10 keeps every 10th row")
 local sim = m:simulate{tmd = false}
