@@ -131,10 +131,8 @@ static void print_tmd_text(const vbix_model *m)
 static int modes_or_tune(const char *cmd, int argc, char **argv, int tune)
 {
 	cli_case c;
-	char *rest[256];
+	char *rest[argc + 1];
 	int nrest, json = 0;
-	if (argc > 256)
-		return unknown_option(cmd, argv[256]);
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;
@@ -198,11 +196,9 @@ static void print_run_text(const vbix_model *m, const vbix_run_result *r)
 int cmd_run(int argc, char **argv)
 {
 	cli_case c;
-	char *rest[256];
+	char *rest[argc + 1];
 	int nrest, json = 0, tsv = 0;
 	const char *csv = NULL;
-	if (argc > 256)
-		return unknown_option("run", argv[256]);
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;
@@ -273,13 +269,11 @@ int cmd_run(int argc, char **argv)
 int cmd_sweep(int argc, char **argv)
 {
 	cli_case c;
-	char *rest[256];
+	char *rest[argc + 1];
 	int nrest, json = 0, jobs = 0, naxes = 0;
 	const char *csv = NULL;
 	vbix_sweep_axis axes[VBIX_SWEEP_MAX_AXES];
 	vbix_error err;
-	if (argc > 256)
-		return unknown_option("sweep", argv[256]);
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;

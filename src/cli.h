@@ -32,7 +32,7 @@ typedef struct {
 /* Handles the common arguments of every model command: an optional first
  * positional PRESET and any number of `--set KEY=VALUE` (also `--set=K=V`
  * and `-s K=V`). Arguments it does not know are left in rest[] (in order)
- * for the command; *nrest is their count. Prints a one-line error to stderr
+ * for the command (rest must hold argc entries); *nrest is their count. Prints a one-line error to stderr
  * and returns an exit code != 0 on failure. */
 int cli_parse_case(int argc, char **argv, cli_case *c, char **rest, int *nrest);
 
