@@ -468,7 +468,49 @@ static void write_block(gp_buf *b, int idx, const plot_series *s, size_t buckets
 	buf_puts(b, "EOD\n");
 }
 
-/* The part of a batch shared by every terminal: labels, data, plot. */
+/* A 1, 2 or 5 times a power of ten at least x. */
+static double nice_step(double x)
+{
+	double p = pow(10.0, floor(log10(x)));
+	double m = x / p;
+	return (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p;
+}
+
+/* For a narrow dumb plot, an x tic step that keeps the labels apart
+ * (gnuplot picks tics from the range alone and lets them collide). */
+static void write_xtics(gp_buf *b, const plot_spec *spec, int width)
+{
+	double lo = INFINITY, hi = -INFINITY;
+	for (int i = 0; i < spec->nseries && i < PLOT_MAX_SERIES; i++) {
+		const plot_series *s = &spec->series[i];
+		size_t st = s->stride ? s->stride : 1;
+		for (size_t k = 0; s->x && k < s->n; k++) {
+			double x = s->x[k * st];
+			if (isfinite(x))
+				lo = fmin(lo, x), hi = fmax(hi, x);
+		}
+	}
+	if (!(hi > lo))
+		return;
+	/* the finest 1-2-5 step whose labels fit with two blanks between */
+	int avail = width - 11;
+	for (int room = avail / 2; room >= 1; room--) {
+		double step = nice_step((hi - lo) / room);
+		int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+		char l1[40], l2[40];
+		snprintf(l1, sizeof l1, "%.*f", dec, lo);
+		snprintf(l2, sizeof l2, "%.*f", dec, hi);
+		int len = (int)(strlen(l1) > strlen(l2) ? strlen(l1) : strlen(l2));
+		int nt = (int)floor((hi - lo) / step) + 1;
+		if (nt * (len + 2) <= avail) {
+			buf_printf(b, "set xtics %.9g\n", step);
+			return;
+		}
+	}
+}
+
+/* The part of a batch shared by every terminal: labels, data, plot (dumb:
+ * 0, or the dumb terminal's width). */
 static int write_plot(gp_buf *b, const plot_spec *spec, size_t buckets, int dumb)
 {
 	if (spec->title[0]) {
@@ -481,8 +523,12 @@ static int write_plot(gp_buf *b, const plot_spec *spec, size_t buckets, int dumb
 	buf_puts(b, "\nset ylabel ");
 	buf_quoted(b, spec->ylabel);
 	buf_puts(b, "\n");
-	if (dumb)
-		buf_puts(b, "set key below horizontal samplen 2\nset xtics nomirror\nset ytics nomirror\nset border 3\n");
+	if (dumb) {
+		buf_puts(b, "set key below horizontal samplen 2\nset xtics nomirror\nset ytics nomirror\nset border 3\n"
+			    "set autoscale xfix\n");
+		if (dumb > 1)
+			write_xtics(b, spec, dumb);
+	}
 	else
 		buf_puts(b, "set key top right\nset grid\n");
 	int used = 0;
@@ -539,7 +585,8 @@ static void tidy_dumb(char *s)
 	*w = '\0';
 }
 
-/* Runs one plot: cmd (the terminal and output already set) gets the plot
+/* Runs one plot (dumb: 0, or the dumb terminal's width in characters):
+ * cmd (the terminal and output already set) gets the plot
  * and the markers; on success *out holds gnuplot's stdout before the marker
  * (NUL-terminated) and g->last_error the gist of its stderr. cmd is freed. */
 static int gp_batch(gp_session *g, gp_buf *cmd, const plot_spec *spec, size_t buckets, int dumb, gp_buf *out,
@@ -581,7 +628,7 @@ int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **te
 		return err ? (int)err->code : VBIX_EINPUT;
 	gp_buf cmd = {0}, out = {0};
 	buf_printf(&cmd, "reset\nset term dumb size %d,%d mono\nset output\n", w, h);
-	int rc = gp_batch(g, &cmd, spec, (size_t)(w > 20 ? 2 * w : 40), 1, &out, err);
+	int rc = gp_batch(g, &cmd, spec, (size_t)(w > 20 ? 2 * w : 40), w, &out, err);
 	if (rc)
 		return rc;
 	tidy_dumb(out.p);
@@ -617,8 +664,10 @@ int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w
 	else if (!strcasecmp(ext, "pdf"))
 		snprintf(term, sizeof term, "pdfcairo size 6in,4in enhanced font ',9'");
 	else if (!strcasecmp(ext, "txt")) {
-		snprintf(term, sizeof term, "dumb size %d,%d mono", w > 300 ? 100 : w, h > 200 ? 30 : h);
-		dumb = 1;
+		if (w > 300)
+			w = 100;
+		snprintf(term, sizeof term, "dumb size %d,%d mono", w, h > 200 ? 30 : h);
+		dumb = w;
 	} else
 		return vbix_fail(err, VBIX_EINPUT, "cannot tell the plot format of '%s': use .png, .svg, .pdf or .txt", path);
 	if (!g)
