@@ -5,10 +5,12 @@
 -- (yb) and wheel (yw); displacement, velocity, acceleration. The paper's
 -- values (read from its OCR, signs and digits partly uncertain) depend on
 -- details it does not state, so we compare the pattern: displacement
--- reductions tiny, acceleration reductions the largest. Writes table2.csv.
+-- reductions tiny, acceleration reductions the largest. Writes table2.csv
+-- and table2.png (the acceleration controls against a, ours and the paper's).
 local P = vbix.params{
 	description = "Table 2: TMD peak control for accelerations 1, 2, 3 m/s^2 and CDR 0, 0.2, 0.3",
 	{"fast", false, "", "no effect: 9 runs are quick"},
+	{"plot", true, "", "write table2.png"},
 }
 
 local accs, cdrs = {1, 2, 3}, {0, 0.2, 0.3}
@@ -76,6 +78,24 @@ for _, o in ipairs(objects) do
 end
 vbix.print_table(header, shown)
 vbix.write_csv("table2.csv", {"quantity", "object", "a (m/s^2)", "CDR (-)", "control vbix (%)", "control paper (%)"}, csv)
+
+if P.plot then
+	local series = {}
+	for _, o in ipairs{objects[1], objects[2]} do
+		for ic, cdr in ipairs(cdrs) do
+			local y, yp = {}, {}
+			for ia = 1, #accs do
+				y[ia] = ours.acc[ia][o[1]][ic]
+				yp[ia] = paper.acc[ia][o[1]][ic]
+			end
+			series[#series + 1] = {x = accs, y = y, title = string.format("%s CDR %.1f vbix", o[2], cdr)}
+			series[#series + 1] = {x = accs, y = yp, title = string.format("%s CDR %.1f paper", o[2], cdr)}
+		end
+	end
+	vbix.plot{title = "Table 2: control of the peak accelerations vs vehicle acceleration",
+		xlabel = "vehicle acceleration a (m/s^2)", ylabel = "peak acceleration control (%)", series = series,
+		file = "table2.png"}
+end
 
 print()
 vbix.print_table({"quantity", "mean |control| vbix (%)", "mean |control| paper (%)"}, {
