@@ -27,6 +27,12 @@ press() {
 	echo "   ($* -> '$text' on screen after $(( $(ms) - t0 )) ms)"
 }
 
+# a bad --set is refused before curses starts
+"$VBIX" tui --set crack.depth=2 </dev/null >/dev/null 2>"$WORK/err"; rc=$?
+[ $rc = 2 ] || fail "bad --set: exit $rc"
+grep -q "crack.depth" "$WORK/err" || fail "bad --set message"
+ok "bad --set refused before curses (exit 2)"
+
 start 100 30 "${ENVS[@]}" -- --debug-timing
 wait_for "Peaks"
 wait_for "x1.0000"
@@ -107,7 +113,9 @@ else
 	[ "$(head -c 4 "$WORK/vbix-bridge_disp-001.png" | tail -c 3)" = PNG ] || fail "not a PNG"
 	press "wrote vbix-bridge_disp-001.svg" S
 	grep -q "<svg" "$WORK/vbix-bridge_disp-001.svg" || fail "not an SVG"
-	ok "PNG and SVG written"
+	press "wrote vbix-bridge_disp-001.pdf" D
+	[ "$(head -c 4 "$WORK/vbix-bridge_disp-001.pdf")" = "%PDF" ] || fail "not a PDF"
+	ok "PNG, SVG and PDF written"
 fi
 press "wrote vbix-run-001.csv" C
 head -1 "$WORK/vbix-run-001.csv" | grep -q "bridge_disp" || fail "CSV header"
@@ -134,12 +142,36 @@ fi
 press "vbix explorer: keys" "?"
 press "Peaks" Escape
 wait_gone "vbix explorer: keys"
-press "presets (Enter loads" p
-press "Peaks" Escape
+press "vbix explorer: keys" F1
+keys x
+wait_gone "vbix explorer: keys"
+# big steps back and forth, zoom, Shift-Tab, the full list with PgDn
+keys "<"
+wait_gone "crack depth (CDR)  0.25"
+wait_for "crack depth (CDR)  0.2"
+press "crack depth (CDR)  0.25" ">"
+keys Tab Tab
+wait_for ">Plot"
+keys z
+wait_gone "Peaks"
+wait_for ">Plot 1/15"
+press "Peaks" z
+keys BTab
+wait_for ">Peaks"
+keys BTab
+wait_for ">Parameters"
 press "All parameters" a
-wait_for "bridge.L"
+press "tmd.mu" NPage
+press "bridge.L" PPage PPage
+keys Enter
+wait_for "bridge.L ="
+keys -l "44"
+press "bridge.L = 44 m" Enter
+press "undone" u
 keys a
 wait_gone "All parameters"
+press "presets (Enter loads" p
+press "Peaks" Escape
 keys Tab Tab Tab C-l
 wait_for "Peaks"
 ok "help, presets, all parameters, Tab, Ctrl-L"
@@ -176,8 +208,12 @@ for i in 1 2 3 4 5 6 7 8; do
 done
 echo "   tmux-observed key-to-screen (ms, 20 ms polling): ${lat[*]}"
 
-# quit cleanly
+# q while the help is open closes the help; F10 quits
+keys "?"
+wait_for "vbix explorer: keys"
 keys q
+wait_gone "vbix explorer: keys"
+keys F10
 st=$(wait_exit 10)
 [ "$st" = 0 ] || fail "quit: exit $st"
 wait_gone "Peaks" 5
