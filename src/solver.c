@@ -7,6 +7,8 @@
 
 #define MAXS (VEHICLE_MAX_DOF + VBIX_MAX_TMDS) /* lumped DOFs */
 #define MAXL (VEHICLE_MAX_AXLES + VBIX_MAX_TMDS) /* links */
+/* per-mode arrays are padded with zeros to a multiple of 4 */
+#define NP ((VBIX_MAX_MODES + 3) & ~3)
 
 /* A spring-dashpot between lumped DOF `dof` and the beam point whose
  * modal vector is g (zero when the point is on the rigid road). */
@@ -23,28 +25,28 @@ typedef struct {
 
 typedef struct {
 	const vbix_model *m;
-	int n, ns, nl, nv, ntmd;
+	int n, np, ns, nl, nv, ntmd; /* np: n padded to a multiple of 4 */
 	double dt, a0, a1, a2;
 	/* beam */
-	double Mq[VBIX_MAX_MODES], Cq[VBIX_MAX_MODES], Kq[VBIX_MAX_MODES], Dinv[VBIX_MAX_MODES];
+	double Mq[NP], Cq[NP], Kq[NP], Dinv[NP];
 	/* Newmark right-hand side M (a0 q + a2 q' + q'') + C (a1 q + q') = ra q + rb q' + Mq q'' */
-	double ra[VBIX_MAX_MODES], rb[VBIX_MAX_MODES];
-	double phi_obs[VBIX_MAX_MODES];
+	double ra[NP], rb[NP];
+	double phi_obs[NP];
 	/* lumped */
 	double Ms[MAXS], Cs[MAXS][MAXS], Einv[MAXS][MAXS];
 	link lk[MAXL];
 	double Z[MAXL][MAXL];
-	double gbuf[MAXL][VBIX_MAX_MODES], hbuf[MAXL][VBIX_MAX_MODES];
+	double gbuf[MAXL][NP], hbuf[MAXL][NP];
 	/* per link: k^ = k + a1 c, y = k^ g + c v h, W = Z Y^T row, DG = D^-1 g;
 	 * constant for TMD links (computed once), per step for axles */
 	int nax; /* links 0..nax-1 are axles, nax..nl-1 TMDs */
 	double khat[MAXL];
-	double y[MAXL][VBIX_MAX_MODES], W[MAXL][VBIX_MAX_MODES], DG[MAXL][VBIX_MAX_MODES];
+	double y[MAXL][NP], W[MAXL][NP], DG[MAXL][NP];
 	double cap_tmd[MAXL][MAXL]; /* I + W DG^T among TMD links */
 	double x_ref, v_ref; /* vehicle position and speed at the current step */
 	double peak_t[2][VBIX_NPEAK]; /* when each passage / free-phase peak occurred */
 	/* state */
-	double q[VBIX_MAX_MODES], qd[VBIX_MAX_MODES], qa[VBIX_MAX_MODES];
+	double q[NP], qd[NP], qa[NP];
 	double s[MAXS], sd[MAXS], sa[MAXS];
 } sys;
 
@@ -137,6 +139,7 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
 	memset(S, 0, sizeof *S);
 	S->m = m;
 	S->n = m->n;
+	S->np = (m->n + 3) & ~3;
 	S->dt = m->dt;
 	S->a0 = 4.0 / (S->dt * S->dt);
 	S->a1 = 2.0 / S->dt;
@@ -279,13 +282,13 @@ static void initial_state(sys *S)
 }
 
 /* One Newmark step to t (the coupling evaluated at t). */
-static int step(sys *S, double t)
+static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n)
 {
-	const int n = S->n, ns = S->ns, nl = S->nl;
+	const int ns = S->ns, nl = S->nl;
 	double x, v;
 	place_axles(S, t, &x, &v);
 
-	double pq[VBIX_MAX_MODES], ps[MAXS], Rq[VBIX_MAX_MODES], Rs[MAXS];
+	double pq[NP], ps[MAXS], Rq[NP], Rs[MAXS];
 	for (int j = 0; j < n; j++) {
 		pq[j] = S->a1 * S->q[j] + S->qd[j];
 		Rq[j] = S->ra[j] * S->q[j] + S->rb[j] * S->qd[j] + S->Mq[j] * S->qa[j];
@@ -366,7 +369,7 @@ static int step(sys *S, double t)
 	}
 
 	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T over the active links */
-	double cap[MAXL][MAXL], rhs[MAXL], u[VBIX_MAX_MODES];
+	double cap[MAXL][MAXL], rhs[MAXL], u[NP];
 	for (int j = 0; j < n; j++)
 		u[j] = S->Dinv[j] * Rq[j];
 	for (int a = 0; a < na; a++) {
@@ -379,7 +382,7 @@ static int step(sys *S, double t)
 	}
 	if (na && solve_small(na, cap, rhs))
 		return VBIX_ENUMERIC;
-	double qn[VBIX_MAX_MODES];
+	double qn[NP];
 	memcpy(qn, u, sizeof(double) * n);
 	for (int a = 0; a < na; a++) {
 		const double *dg = S->DG[act[a]];
@@ -411,6 +414,26 @@ static int step(sys *S, double t)
 		S->s[i] = sn[i];
 	}
 	return VBIX_OK;
+}
+
+/* The step with the padded mode count known at compile time for the usual
+ * sizes: loops of fixed length unroll and vectorise without tails. */
+static int step(sys *S, double t)
+{
+	switch (S->np) {
+	case 4:
+		return step_body(S, t, 4);
+	case 8:
+		return step_body(S, t, 8);
+	case 12:
+		return step_body(S, t, 12);
+	case 16:
+		return step_body(S, t, 16);
+	case 20:
+		return step_body(S, t, 20);
+	default:
+		return step_body(S, t, S->np);
+	}
 }
 
 /* ---- outputs ---- */
@@ -479,7 +502,7 @@ static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int
 	const int n = S->n;
 	const double x = S->x_ref, v = S->v_ref;
 	double val[VBIX_NPEAK] = {0};
-	for (int j = 0; j < n; j++) {
+	for (int j = 0; j < S->np; j++) {
 		val[VBIX_BRIDGE_DISP] += S->phi_obs[j] * S->q[j];
 		val[VBIX_BRIDGE_VEL] += S->phi_obs[j] * S->qd[j];
 		val[VBIX_BRIDGE_ACC] += S->phi_obs[j] * S->qa[j];
@@ -504,7 +527,7 @@ static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int
 	double stroke[VBIX_MAX_TMDS];
 	for (int i = 0; i < S->ntmd; i++) {
 		const link *l = &S->lk[S->nl - S->ntmd + i];
-		stroke[i] = S->s[S->nv + i] - dot(n, l->g, S->q);
+		stroke[i] = S->s[S->nv + i] - dot(S->np, l->g, S->q);
 		if (fabs(stroke[i]) > res->max_stroke[i])
 			res->max_stroke[i] = fabs(stroke[i]);
 	}
