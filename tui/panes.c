@@ -235,18 +235,24 @@ static void draw_help(tui_ui *u)
 {
 	size_t nk;
 	const tui_key *k = tui_keys(&nk);
-	int w = u->cols - 4 < 90 ? u->cols - 4 : 90;
-	int h = (int)nk + 4 < u->lines - 2 ? (int)nk + 4 : u->lines - 2;
-	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
+	int nh = 0;
+	for (size_t i = 0; i < nk; i++)
+		nh += k[i].help != NULL;
+	int w = u->cols - 2 < 84 ? u->cols - 2 : 84;
+	int h = nh + 2 < u->lines ? nh + 2 : u->lines;
+	int y = (u->lines - h) / 2, x = (u->cols - w) / 2;
 	box_at(u, y, x, h, w);
-	put_fit(y, x + 2, 40, " vbix explorer: keys (any key closes) ", A_BOLD);
+	attron(A_BOLD);
+	mvaddnstr(y, x + 2, " vbix explorer: keys (any key closes) ", w - 4);
+	attroff(A_BOLD);
 	char line[256];
-	for (int i = 0; i < (int)nk && i < h - 3; i++) {
-		snprintf(line, sizeof line, "%-11s %s", k[i].keyname, k[i].help);
-		put_fit(y + 1 + i, x + 2, w - 4, line, 0);
+	int row = 0;
+	for (size_t i = 0; i < nk && row < h - 2; i++) {
+		if (!k[i].help)
+			continue;
+		snprintf(line, sizeof line, "%-18s %s", k[i].keyname, k[i].help);
+		put_fit(y + 1 + row++, x + 2, w - 4, line, 0);
 	}
-	put_fit(y + h - 2, x + 2, w - 4, "Speeds typed without a unit are km/h. Exports go to the current directory.",
-		screen_attr(&u->caps, SCREEN_DIM));
 }
 
 /* A centred menu of n names (stride bytes apart) with sel highlighted. */
@@ -259,12 +265,19 @@ static void draw_menu(tui_ui *u, const char *title, const char *names, size_t st
 	if (h > u->lines - 2)
 		h = u->lines - 2;
 	int rows = h - 2, top = sel >= rows ? sel - rows + 1 : 0;
+	int nw = 4;
+	for (int i = 0; i < n; i++) {
+		int l = (int)strlen(names + (size_t)i * stride);
+		nw = l > nw ? l : nw;
+	}
 	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
 	box_at(u, y, x, h, w);
-	put_fit(y, x + 2, w - 4, title, A_BOLD);
+	attron(A_BOLD);
+	mvaddnstr(y, x + 2, title, w - 4);
+	attroff(A_BOLD);
 	for (int i = 0; i < rows && top + i < n; i++) {
 		char line[160];
-		snprintf(line, sizeof line, "%c %-30s %s", top + i == sel ? '>' : ' ', names + (size_t)(top + i) * stride,
+		snprintf(line, sizeof line, "%c %-*s  %s", top + i == sel ? '>' : ' ', nw, names + (size_t)(top + i) * stride,
 			 desc ? desc[top + i] : "");
 		put_fit(y + 1 + i, x + 2, w - 4, line, top + i == sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
 	}
@@ -290,6 +303,7 @@ void ui_draw(tui_ui *u)
 	draw_results(u);
 	draw_plot(u);
 	draw_keybar(u);
+	draw_status(u);
 	if (u->overlay == UI_HELP)
 		draw_help(u);
 	else if (u->overlay == UI_PRESETS)
@@ -298,5 +312,6 @@ void ui_draw(tui_ui *u)
 	else if (u->overlay == UI_SCENARIOS)
 		draw_menu(u, " scenarios (Enter runs on this case, Esc closes) ", u->scenarios[0],
 			  sizeof u->scenarios[0], NULL, u->nscenarios, u->scenario_sel);
-	draw_status(u);
+	if (u->input)
+		draw_status(u); /* the cursor ends on the typed value */
 }

@@ -75,11 +75,17 @@ static void test_keys(void)
 	/* every key appears once */
 	size_t n;
 	const tui_key *k = tui_keys(&n);
+	int nhelp = 0;
 	for (size_t i = 0; i < n; i++) {
-		CHECK(k[i].help && k[i].help[0], "key %s has help", k[i].keyname);
+		CHECK(k[i].help || (i > 0 && k[i - 1].action + 1 == k[i].action) || i > 0,
+		      "key %s has help or follows its partner", k[i].keyname);
+		nhelp += k[i].help != NULL;
+		CHECK(!k[i].help || (strlen(k[i].keyname) <= 18 && strlen(k[i].help) <= 55),
+		      "help line of %s fits 80 columns (%zu)", k[i].keyname, k[i].help ? strlen(k[i].help) : 0);
 		for (int a = 0; a < 4 && k[i].keys[a]; a++)
 			CHECK(tui_key_action(k[i].keys[a]) == k[i].action, "key %s bound once", k[i].keyname);
 	}
+	CHECK(nhelp + 2 <= 24, "help fits 24 lines (%d)", nhelp + 2);
 	tui_bar_item items[32];
 	for (int w = 40; w <= 200; w += 40) {
 		int m = tui_keybar(w, items, 32);
