@@ -44,6 +44,8 @@ typedef struct {
 	double y[MAXL][NP], W[MAXL][NP], DG[MAXL][NP];
 	double cap_tmd[MAXL][MAXL]; /* I + W DG^T among TMD links */
 	double x_ref, v_ref; /* vehicle position and speed at the current step */
+	double obs[3];                 /* bridge displacement, velocity, acceleration at x_obs */
+	double wt[VBIX_MAX_TMDS];      /* beam displacement under each TMD */
 	double peak_t[2][VBIX_NPEAK]; /* when each passage / free-phase peak occurred */
 	/* state */
 	double q[NP], qd[NP], qa[NP];
@@ -90,6 +92,24 @@ static int invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS])
 /* Solves the small dense system a x = b (a, b destroyed); 0 on success. */
 static int solve_small(int n, double a[MAXL][MAXL], double *b)
 {
+	/* the capacitance matrix is I plus a small coupling: closed forms for
+	 * the usual one or two active links */
+	if (n == 1) {
+		if (a[0][0] == 0.0)
+			return 1;
+		b[0] /= a[0][0];
+		return 0;
+	}
+	if (n == 2) {
+		double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+		if (!(fabs(det) > 1e-12 * (fabs(a[0][0] * a[1][1]) + fabs(a[0][1] * a[1][0]))))
+			goto general;
+		double x0 = (b[0] * a[1][1] - a[0][1] * b[1]) / det;
+		b[1] = (a[0][0] * b[1] - a[1][0] * b[0]) / det;
+		b[0] = x0;
+		return 0;
+	}
+general:
 	for (int c = 0; c < n; c++) {
 		int p = c;
 		for (int r = c + 1; r < n; r++)
@@ -281,6 +301,16 @@ static void initial_state(sys *S)
 	}
 }
 
+/* The bridge response at x_obs and the beam under each TMD (n: padded count). */
+static inline __attribute__((always_inline)) void observe(sys *S, const int n)
+{
+	S->obs[0] = dot(n, S->phi_obs, S->q);
+	S->obs[1] = dot(n, S->phi_obs, S->qd);
+	S->obs[2] = dot(n, S->phi_obs, S->qa);
+	for (int i = 0; i < S->ntmd; i++)
+		S->wt[i] = dot(n, S->lk[S->nax + i].g, S->q);
+}
+
 /* One Newmark step to t (the coupling evaluated at t). */
 static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n)
 {
@@ -413,6 +443,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		S->sa[i] = an;
 		S->s[i] = sn[i];
 	}
+	observe(S, n);
 	return VBIX_OK;
 }
 
@@ -501,12 +532,7 @@ static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int
 {
 	const int n = S->n;
 	const double x = S->x_ref, v = S->v_ref;
-	double val[VBIX_NPEAK] = {0};
-	for (int j = 0; j < S->np; j++) {
-		val[VBIX_BRIDGE_DISP] += S->phi_obs[j] * S->q[j];
-		val[VBIX_BRIDGE_VEL] += S->phi_obs[j] * S->qd[j];
-		val[VBIX_BRIDGE_ACC] += S->phi_obs[j] * S->qa[j];
-	}
+	double val[VBIX_NPEAK] = {S->obs[0], S->obs[1], S->obs[2]};
 	if (S->nv >= 2) {
 		val[VBIX_BODY_DISP] = S->s[0], val[VBIX_BODY_VEL] = S->sd[0], val[VBIX_BODY_ACC] = S->sa[0];
 		val[VBIX_WHEEL_DISP] = S->s[1], val[VBIX_WHEEL_VEL] = S->sd[1], val[VBIX_WHEEL_ACC] = S->sa[1];
@@ -526,8 +552,7 @@ static void record(sys *S, vbix_case_result *res, vbix_history *h, double t, int
 		res->min_contact_force = fc;
 	double stroke[VBIX_MAX_TMDS];
 	for (int i = 0; i < S->ntmd; i++) {
-		const link *l = &S->lk[S->nl - S->ntmd + i];
-		stroke[i] = S->s[S->nv + i] - dot(S->np, l->g, S->q);
+		stroke[i] = S->s[S->nv + i] - S->wt[i];
 		if (fabs(stroke[i]) > res->max_stroke[i])
 			res->max_stroke[i] = fabs(stroke[i]);
 	}
@@ -568,6 +593,7 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %ld history rows", n_total + 1);
 	}
 	initial_state(S);
+	observe(S, S->np);
 	record(S, res, hist, 0.0, 1);
 	for (long k = 1; k <= n_total; k++) {
 		double t = k * dt;
