@@ -1687,6 +1687,10 @@ static void read_decl(lua_State *L, int i, lua_scenario_param *d)
 	for (int k = 0; k < 2; k++) {
 		lua_geti(L, t, k + 3);
 		lua_getfield(L, t, fields[k]);
+		if (k == 1 && lua_isnil(L, -1)) {
+			lua_pop(L, 1);
+			lua_getfield(L, t, "description");
+		}
 		const char *v = lua_tostring(L, -1) ? lua_tostring(L, -1) : lua_tostring(L, -2);
 		if (v)
 			snprintf(dst[k], sizes[k], "%s", v);

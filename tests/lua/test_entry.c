@@ -35,7 +35,10 @@ int main(int argc, char **argv)
 	snprintf(path, sizeof path, "%s/sandbox/params.lua", dir);
 	CHECK(lua_scenario_describe(path, params, LUA_SCENARIO_MAX_PARAMS, &n, desc, sizeof desc, &err) == VBIX_OK,
 	      "describe params.lua: %s", err.msg);
-	CHECK(n == 1, "params.lua declares 1 parameter, got %d", n);
+	CHECK(n == 2, "params.lua declares 2 parameters, got %d", n);
+	CHECK(n == 2 && !strcmp(params[1].name, "label") && !strcmp(params[1].desc, "a label") &&
+		      params[1].type == LUA_SP_STRING && !strcmp(params[1].def, "run"),
+	      "the named form {name =, default =, description =}");
 	CHECK(n >= 1 && !strcmp(params[0].name, "speed") && !strcmp(params[0].unit, "km/h") &&
 		      !strcmp(params[0].def, "80") && params[0].type == LUA_SP_INTEGER,
 	      "speed, 80 km/h, integer");
