@@ -262,10 +262,21 @@ static int is_force_model(const vbix_model *m)
 
 /* The peak table: a header line (drawn as the pane's title) and one row per
  * peak with the control % highlighted. */
-static void peak_lines(const vbix_run_result *r, tui_line *lines, int *n, int max)
+static void peak_lines(const vbix_run_result *r, int phase, tui_line *lines, int *n, int max)
 {
 	char a[40], b[40], c[40];
-	tui_line *h = add_line(lines, n, max, "%-15s%8s%8s%8s", "Peaks", "no TMD", "TMD", "control");
+	static const char *const title[TUI_NPHASES] = {"Peaks overall", "Peaks passage", "Peaks free"};
+	const vbix_peaks *pn = phase == TUI_PHASE_PASSAGE ? &r->no_tmd.passage
+			       : phase == TUI_PHASE_FREE  ? &r->no_tmd.free
+							  : &r->no_tmd.overall;
+	const vbix_peaks *pt = phase == TUI_PHASE_PASSAGE ? &r->tmd.passage
+			       : phase == TUI_PHASE_FREE  ? &r->tmd.free
+							  : &r->tmd.overall;
+	const vbix_peaks *pc = phase == TUI_PHASE_PASSAGE ? &r->control_passage
+			       : phase == TUI_PHASE_FREE  ? &r->control_free
+							  : &r->control_overall;
+	tui_line *h = add_line(lines, n, max, "%-15s%8s%8s%8s", title[phase >= 0 && phase < TUI_NPHASES ? phase : 0],
+			       "no TMD", "TMD", "control");
 	if (h) {
 		h->hl = TUI_HL_HEAD;
 		h->hl_len = (int)strlen(h->text);
@@ -275,10 +286,10 @@ static void peak_lines(const vbix_run_result *r, tui_line *lines, int *n, int ma
 						     "wheel disp mm",  "wheel vel mm/s",  "wheel acc m/s2"};
 	for (int k = 0; k < VBIX_NPEAK; k++) {
 		double s = (k % 3 == 2) ? 1.0 : 1000.0;
-		tui_fmt_sig(a, sizeof a, r->no_tmd.overall.v[k] * s, 4);
-		double pct = r->has_tmd ? r->control_overall.v[k] : NAN;
+		tui_fmt_sig(a, sizeof a, pn->v[k] * s, 4);
+		double pct = r->has_tmd ? pc->v[k] : NAN;
 		if (r->has_tmd) {
-			tui_fmt_sig(b, sizeof b, r->tmd.overall.v[k] * s, 4);
+			tui_fmt_sig(b, sizeof b, pt->v[k] * s, 4);
 			tui_fmt_pct(c, sizeof c, pct);
 			if (tui_verdict(pct) < 0)
 				strcat(c, "!");
@@ -397,10 +408,11 @@ static void tmd_lines(const vbix_model *m, tui_line *lines, int *n, int max)
 }
 
 /* The results pane as lines, the first one its title (see tui.h). */
-int tui_results_lines(const vbix_model *m, const vbix_run_result *r, int width, tui_line *lines, int max)
+int tui_results_lines(const vbix_model *m, const vbix_run_result *r, int phase, int width, tui_line *lines,
+		      int max)
 {
 	int n = 0;
-	peak_lines(r, lines, &n, max);
+	peak_lines(r, phase, lines, &n, max);
 	misc_lines(m, r, lines, &n, max);
 	freq_line(m, width, lines, &n, max);
 	tmd_lines(m, lines, &n, max);

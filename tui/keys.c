@@ -31,6 +31,7 @@ static const tui_key keys[] = {
 	{{'P', 0}, "P S D", TUI_A_EXPORT_PNG, "PNG", "export the plot to PNG, SVG, PDF (./vbix-*)"},
 	{{'S', 0}, "S", TUI_A_EXPORT_SVG, NULL, NULL},
 	{{'D', 0}, "D", TUI_A_EXPORT_PDF, NULL, NULL},
+	{{'f', 0}, "f", TUI_A_PHASE, NULL, "peaks: overall, on the span (passage), free phase"},
 	{{'C', 0}, "C", TUI_A_EXPORT_CSV, "CSV", "export the run's time histories to CSV"},
 	{{'p', KEY_F(2), 0}, "p F2", TUI_A_PRESETS, "Preset", "presets menu"},
 	{{'o', 0}, "o", TUI_A_SCENARIO, NULL, "run a Lua scenario on this case"},

@@ -115,7 +115,7 @@ static void draw_results(tui_ui *u)
 	if (r->h == 0 || !u->app->model)
 		return;
 	tui_line lines[40];
-	int n = tui_results_lines(u->app->model, &u->app->res, r->w - 1, lines, 40);
+	int n = tui_results_lines(u->app->model, &u->app->res, u->phase, r->w - 1, lines, 40);
 	if (n == 0)
 		return;
 	/* line 0 is the table header, drawn as the pane title */

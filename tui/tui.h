@@ -66,6 +66,7 @@ enum tui_action {
 	TUI_A_ZOOM,
 	TUI_A_SCENARIO,
 	TUI_A_CANCEL,
+	TUI_A_PHASE,
 	TUI_NACTIONS
 };
 
@@ -139,9 +140,14 @@ typedef struct {
 	enum tui_hl hl;
 } tui_line;
 
-/* The results pane as lines for a pane width (see results in issue 3).
- * Returns the number of lines written (at most max). */
-int tui_results_lines(const vbix_model *m, const vbix_run_result *r, int width, tui_line *lines, int max);
+/* Which peaks the results pane shows. */
+enum tui_phase { TUI_PHASE_OVERALL, TUI_PHASE_PASSAGE, TUI_PHASE_FREE, TUI_NPHASES };
+
+/* The results pane as lines for a pane width (see results in issue 3),
+ * peaks of phase; the first line is the pane's title. Returns the number
+ * of lines written (at most max). */
+int tui_results_lines(const vbix_model *m, const vbix_run_result *r, int phase, int width, tui_line *lines,
+		      int max);
 
 /* ---- cplot.c ---- */
 

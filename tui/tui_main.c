@@ -576,6 +576,12 @@ static int handle_key(tui_ui *u, int ch)
 	case TUI_A_EXPORT_CSV:
 		export_csv(u);
 		break;
+	case TUI_A_PHASE: {
+		static const char *const names[TUI_NPHASES] = {"overall", "during the passage", "in the free phase"};
+		u->phase = (u->phase + 1) % TUI_NPHASES;
+		say(u, UI_MSG_INFO, "peaks %s", names[u->phase]);
+		break;
+	}
 	case TUI_A_PRESETS:
 		load_presets(u);
 		u->overlay = UI_PRESETS;

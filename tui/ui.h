@@ -25,6 +25,7 @@ typedef struct {
 	int all_sel, all_top;
 	int zoom;         /* pane shown alone, or -1 */
 	int results_top;  /* scroll of the results pane */
+	int phase;        /* peaks shown: enum tui_phase */
 	int overlay;
 	int count;        /* numeric prefix, 0 = none */
 	/* typing a value */

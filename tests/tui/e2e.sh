@@ -73,6 +73,12 @@ wait_for "TMD mass ratio     0.03"
 row "body acc m/s2" | grep -q "%" || fail "undo did not bring the TMD back"
 ok "undo restores the TMD"
 
+# peaks of the passage, of the free phase, overall
+press "Peaks passage" f
+press "Peaks free" f
+press "Peaks overall" f
+ok "peak phases cycle"
+
 # an invalid value is refused, the explorer keeps running
 keys k k k k
 wait_for "> crack depth (CDR)"

@@ -251,11 +251,16 @@ static void test_app(void)
 	vbix_error err;
 	CHECK(tui_app_init(a, &p, "pakrashi", &err) == 0, "app starts: %s", err.msg);
 	tui_line lines[40];
-	int n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	int n = tui_results_lines(a->model, &a->res, TUI_PHASE_OVERALL, 39, lines, 40);
 	CHECK(n == 16, "16 result lines (got %d)", n);
 	for (int i = 0; i < n; i++)
 		CHECK((int)strlen(lines[i].text) <= 39, "line %d fits 39: '%s'", i, lines[i].text);
 	CHECK(lines[0].hl == TUI_HL_HEAD && strstr(lines[0].text, "control"), "header first");
+	tui_line pl[40];
+	int np = tui_results_lines(a->model, &a->res, TUI_PHASE_PASSAGE, 39, pl, 40);
+	CHECK(np == n && strstr(pl[0].text, "passage"), "passage peaks: %s", pl[0].text);
+	np = tui_results_lines(a->model, &a->res, TUI_PHASE_FREE, 39, pl, 40);
+	CHECK(strstr(pl[0].text, "free") && strcmp(pl[1].text, lines[1].text), "free peaks differ: %s", pl[1].text);
 	const char *bd = line_with(lines, n, "bridge disp mm");
 	CHECK(bd && strstr(bd, "14.06"), "intact bridge peak 14.06 mm: %s", bd ? bd : "");
 	const char *ba = line_with(lines, n, "body acc m/s2");
@@ -270,7 +275,7 @@ static void test_app(void)
 
 	/* deeper crack: ratio falls and the TMD is detuned */
 	CHECK(tui_app_set(a, "crack.depth", "0.3", &err) == 0, "set CDR: %s", err.msg);
-	n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	n = tui_results_lines(a->model, &a->res, TUI_PHASE_OVERALL, 39, lines, 40);
 	const char *f = line_with(lines, n, "f1 ");
 	CHECK(f && !strstr(f, "x1.0000"), "ratio below 1: %s", f ? f : "");
 	CHECK(line_with(lines, n, "detuned") != NULL, "detuned shown");
@@ -288,7 +293,7 @@ static void test_app(void)
 	/* mu = 0: no TMD, no control */
 	CHECK(tui_app_set(a, "tmd.mu", "0", &err) == 0, "mu 0: %s", err.msg);
 	CHECK(!a->res.has_tmd, "no TMD case");
-	n = tui_results_lines(a->model, &a->res, 39, lines, 40);
+	n = tui_results_lines(a->model, &a->res, TUI_PHASE_OVERALL, 39, lines, 40);
 	bd = line_with(lines, n, "bridge disp mm");
 	CHECK(bd && strstr(bd, "-") && !strstr(bd, "%"), "no control %%: %s", bd ? bd : "");
 	CHECK(line_with(lines, n, "TMD none") != NULL, "TMD none");
