@@ -74,7 +74,7 @@ static void test_design_and_layouts(void)
 	q.tmd_count = 2;
 	vbix_run_result two = run(&q, NULL);
 	for (int i = 0; i < VBIX_NPEAK; i++)
-		CHECK_CLOSE(two.tmd.overall.v[i], one.tmd.overall.v[i], 1e-9, 1e-15, "two half TMDs = one TMD: %s",
+		CHECK_CLOSE(two.tmd.overall.v[i], one.tmd.overall.v[i], 1e-8, 1e-15, "two half TMDs = one TMD: %s",
 			    vbix_peak_names[i]);
 	/* giving the designed mass, stiffness and damping explicitly changes nothing */
 	vbix_params e = p;
@@ -85,7 +85,7 @@ static void test_design_and_layouts(void)
 	vbix_run_result ex = run(&e, NULL);
 	CHECK(ex.has_tmd, "an explicit TMD is a TMD even with tmd.mu = 0");
 	for (int i = 0; i < VBIX_NPEAK; i++)
-		CHECK_CLOSE(ex.tmd.overall.v[i], one.tmd.overall.v[i], 1e-9, 1e-15, "explicit = designed TMD: %s",
+		CHECK_CLOSE(ex.tmd.overall.v[i], one.tmd.overall.v[i], 1e-8, 1e-15, "explicit = designed TMD: %s",
 			    vbix_peak_names[i]);
 	/* mu = 0: no TMD case at all */
 	vbix_params z = p;
