@@ -337,24 +337,38 @@ static int build_plot(const cli_case *c, const char *what, plot_spec *spec, vbix
 	return rc;
 }
 
+/* --help, or the case and the remaining arguments (see cli.h). */
+int cli_case_or_help(int argc, char **argv, void (*usage)(FILE *), cli_case *c, char ***rest, int *nrest)
+{
+	*rest = NULL;
+	*nrest = 0;
+	for (int i = 0; i < argc; i++)
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			usage(stdout);
+			return -1;
+		}
+	*rest = calloc((size_t)argc + 1, sizeof **rest);
+	if (!*rest) {
+		fprintf(stderr, "vbix: out of memory\n");
+		return VBIX_EXIT_NUMERIC;
+	}
+	int rc = cli_parse_case(argc, argv, c, *rest, nrest);
+	if (rc) {
+		free(*rest);
+		*rest = NULL;
+	}
+	return rc;
+}
+
 /* vbix plot [PRESET] [--set ...] --what QUANTITY --out FILE. */
 int cmd_plot(int argc, char **argv)
 {
-	for (int i = 0; i < argc; i++)
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			plot_usage(stdout);
-			return VBIX_EXIT_OK;
-		}
 	cli_case c;
-	char **rest = calloc((size_t)argc + 1, sizeof *rest);
-	int nrest = 0;
-	if (!rest)
-		return VBIX_EXIT_NUMERIC;
-	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
-	if (rc) {
-		free(rest);
-		return rc;
-	}
+	char **rest;
+	int nrest;
+	int rc = cli_case_or_help(argc, argv, plot_usage, &c, &rest, &nrest);
+	if (rc)
+		return rc < 0 ? VBIX_EXIT_OK : rc;
 	const char *what = NULL, *out = NULL, *size = NULL;
 	for (int i = 0; i < nrest; i++) {
 		const char **slot = !strcmp(rest[i], "--what") ? &what

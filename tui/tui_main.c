@@ -758,21 +758,12 @@ static int run_loop(tui_ui *u, long max_frames)
 /* vbix tui [PRESET] [--set K=V]... [options]. */
 int cmd_tui(int argc, char **argv)
 {
-	for (int i = 0; i < argc; i++)
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			tui_usage(stdout);
-			return VBIX_EXIT_OK;
-		}
 	cli_case c;
-	char **rest = calloc((size_t)argc + 1, sizeof *rest);
-	int nrest = 0;
-	if (!rest)
-		return VBIX_EXIT_NUMERIC;
-	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
-	if (rc) {
-		free(rest);
-		return rc;
-	}
+	char **rest;
+	int nrest;
+	int rc = cli_case_or_help(argc, argv, tui_usage, &c, &rest, &nrest);
+	if (rc)
+		return rc < 0 ? VBIX_EXIT_OK : rc;
 	screen_opts so = {0};
 	long max_frames = 0;
 	int debug_timing = 0;
