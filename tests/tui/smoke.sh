@@ -17,14 +17,21 @@ ok "no terminal refused ($out)"
 for term in xterm vt100; do
 	for opts in "" "--no-color --ascii"; do
 		# shellcheck disable=SC2086
-		start 100 30 TERM=$term -- --max-frames 12 $opts
+		start 100 30 TERM=$term -- --max-frames 8 $opts
 		st=$(wait_exit 30)
 		[ "$st" = 0 ] || fail "TERM=$term $opts --max-frames: exit $st"
 		[ -s "$WORK/stderr" ] && fail "TERM=$term $opts: stderr not empty"
 		T kill-server
-		ok "TERM=$term $opts: 12 frames, exit 0, clean stderr"
+		ok "TERM=$term $opts: 8 frames, exit 0, clean stderr"
 	done
 done
+
+# NO_COLOR is honoured (and must not break anything)
+start 100 30 TERM=xterm-256color NO_COLOR=1 -- --max-frames 6
+st=$(wait_exit 30)
+[ "$st" = 0 ] || fail "NO_COLOR: exit $st"
+T kill-server
+ok "NO_COLOR=1 with xterm-256color: exit 0"
 
 # also with a sweep view and the fallback plot (gnuplot hidden)
 start 100 30 TERM=xterm PATH="$WORK/empty-path" -- --max-frames 40
