@@ -683,7 +683,8 @@ static void print_timing(const tui_ui *u)
 {
 	if (u->nlat == 0)
 		fprintf(stderr, "vbix tui: no key presses timed\n");
-	print_stats("key-to-screen", u->lat, u->nlat);
+	print_stats("key-to-numbers (before the plot)", u->num_lat, u->nnum);
+	print_stats("key-to-screen (plot included)", u->lat, u->nlat);
 	print_stats("plot renders", u->plot_lat, u->nplot);
 }
 
@@ -719,6 +720,13 @@ static int run_loop(tui_ui *u, long max_frames)
 		}
 		if (u->show_log && atomic_load(&u->scen.gen) != u->scen_gen)
 			u->plot_dirty = 1;
+		if (u->plot_dirty && key_t0 > 0 && u->plot_text) {
+			/* show the new numbers before waiting for the plot */
+			ui_draw(u);
+			refresh();
+			if (u->nnum < UI_MAX_LAT)
+				u->num_lat[u->nnum++] = now_ms() - key_t0;
+		}
 		if (u->plot_dirty) {
 			double t0 = now_ms();
 			update_plot(u);

@@ -59,6 +59,8 @@ typedef struct {
 	double lat[UI_MAX_LAT];
 	int nlat;
 	double last_lat;
+	double num_lat[UI_MAX_LAT];  /* key to the numbers drawn, when a plot follows */
+	int nnum;
 	double plot_lat[UI_MAX_LAT]; /* time of each plot render */
 	int nplot;
 } tui_ui;

@@ -223,7 +223,7 @@ keys F10
 st=$(wait_exit 10)
 [ "$st" = 0 ] || fail "quit: exit $st"
 wait_gone "Peaks" 5
-grep -v -E "key-to-screen|plot renders|no key presses" "$WORK/stderr" | grep -q . && fail "stderr not empty"
+grep -v -E "key-to-screen|key-to-numbers|plot renders|no key presses" "$WORK/stderr" | grep -q . && fail "stderr not empty"
 sed "s/^/   /" "$WORK/stderr"
 ok "quit: exit 0, screen restored"
 echo "e2e ($MODE): all passed"
