@@ -8,15 +8,22 @@
 
 #include "ui.h"
 
-/* Writes s at (y, x), at most w columns, padded with blanks to w. */
+/* Writes s at (y, x), at most w columns, padded with blanks to w. Bytes
+ * outside printable ASCII (control codes, UTF-8 from preset files or
+ * scenario output) are drawn as '?', so nothing reaches the terminal that
+ * could move the cursor or change the screen behind curses' back. */
 static void put_fit(int y, int x, int w, const char *s, int attr)
 {
 	if (w <= 0)
 		return;
+	char buf[512];
+	int n = 0;
+	for (; s[n] && n < w && n < (int)sizeof buf - 1; n++)
+		buf[n] = (s[n] >= 32 && s[n] < 127) ? s[n] : '?';
+	buf[n] = '\0';
 	attron(attr);
-	mvaddnstr(y, x, s, w);
-	int len = (int)strlen(s);
-	for (int i = len; i < w; i++)
+	mvaddstr(y, x, buf);
+	for (int i = n; i < w; i++)
 		mvaddch(y, x + i, ' ');
 	attroff(attr);
 }

@@ -18,6 +18,7 @@ static volatile sig_atomic_t screen_signal;
 static volatile sig_atomic_t screen_active;
 static int saved_stderr = -1;
 static FILE *held_stderr;
+static struct sigaction old_fatal[NSIG]; /* handlers before ours (a sanitizer's) */
 
 static void on_quit_signal(int sig)
 {
@@ -32,7 +33,9 @@ static void on_fatal_signal(int sig)
 	}
 	if (saved_stderr >= 0)
 		dup2(saved_stderr, STDERR_FILENO);
-	signal(sig, SIG_DFL);
+	/* hand over to what was there before (SIG_DFL, or a sanitizer's
+	 * reporter) and let the signal happen again */
+	sigaction(sig, &old_fatal[sig], NULL);
 	raise(sig);
 }
 
@@ -108,10 +111,9 @@ int screen_begin(const screen_opts *o, screen_caps *caps, char *err, size_t size
 	sigaction(SIGTERM, &sa, NULL);
 	sigaction(SIGHUP, &sa, NULL);
 	sa.sa_handler = on_fatal_signal;
-	sa.sa_flags = SA_RESETHAND;
 	int fatal[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 	for (size_t i = 0; i < sizeof fatal / sizeof fatal[0]; i++)
-		sigaction(fatal[i], &sa, NULL);
+		sigaction(fatal[i], &sa, &old_fatal[fatal[i]]);
 	hold_stderr();
 	cbreak();
 	noecho();

@@ -64,4 +64,17 @@ st=$(wait_exit 10)
 [ "$st" = 143 ] || fail "SIGTERM: exit $st (want 143)"
 wait_gone "Peaks" 5
 ok "SIGTERM: exit 143, screen restored"
+T kill-server
+
+# a fatal signal still restores the terminal (then dies of the signal)
+start 100 30 TERM=xterm --
+wait_for "Peaks"
+pid=$(T list-panes -t main -F '#{pane_pid}')
+vpid=$(pgrep -P "$pid" -x vbix | head -1)
+kill -SEGV "$vpid"
+st=$(wait_exit 10)
+# 139 = killed by SIGSEGV; under a sanitizer its report aborts (134) or exits 1
+case "$st" in 139 | 134 | 1) ;; *) fail "SIGSEGV: exit $st (want 139)" ;; esac
+wait_gone "Peaks" 5
+ok "SIGSEGV: terminal restored, exit $st"
 echo "smoke: all passed"
