@@ -33,6 +33,19 @@ st=$(wait_exit 30)
 T kill-server
 ok "NO_COLOR=1 with xterm-256color: exit 0"
 
+# plain `vbix` on a terminal opens the explorer
+T -f /dev/null new-session -d -s bare -x 100 -y 30 "cd $(printf '%q' "$WORK") && TERM=xterm $(printf '%q' "$VBIX") 2>/dev/null; echo \$? > $(printf '%q' "$WORK/bare-exit"); exec sleep 600"
+limit=$(( $(ms) + 10000 ))
+until T capture-pane -p -t bare | grep -q "Peaks"; do
+	[ "$(ms)" -gt "$limit" ] && fail "vbix without arguments did not open the explorer"
+	sleep 0.05
+done
+T send-keys -t bare q
+wait_file "$WORK/bare-exit" 10
+[ "$(cat "$WORK/bare-exit")" = 0 ] || fail "bare vbix: exit $(cat "$WORK/bare-exit")"
+T kill-server
+ok "vbix without arguments opens the explorer on a terminal"
+
 # also with a sweep view and the fallback plot (gnuplot hidden)
 start 100 30 TERM=xterm PATH="$WORK/empty-path" -- --max-frames 40
 wait_for "Peaks"
