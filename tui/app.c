@@ -292,8 +292,10 @@ int tui_app_poll(tui_app *a, int *failed, vbix_error *err)
 	a->sweep_failed[v] = 0;
 	if (a->job.rc == 0 && a->job.nrows > 0)
 		plot_sweep_spec(v, &a->job.base, a->job.rows, a->job.nrows, &a->sweep_data[v], &a->sweep_spec[v]);
-	else
+	else {
 		a->sweep_failed[v] = 1;
+		snprintf(a->sweep_err[v], sizeof a->sweep_err[v], "%.190s", a->job.rc ? a->job.err.msg : "no points");
+	}
 	a->sweep_serial[v] = a->job_serial;
 	tui_job_clear(&a->job);
 	a->job_view = -1;
@@ -315,7 +317,7 @@ int tui_app_plot(tui_app *a, plot_spec *spec, double *progress, char *why, size_
 	int v = a->view;
 	if (a->sweep_serial[v] == a->serial) {
 		if (a->sweep_failed[v]) {
-			snprintf(why, why_size, "the sweep failed");
+			snprintf(why, why_size, "the sweep failed: %s", a->sweep_err[v]);
 			return -1;
 		}
 		if (a->sweep_data[v].n == 0) {

@@ -306,6 +306,7 @@ typedef struct {
 	plot_spec sweep_spec[PLOT_NVIEWS];
 	int sweep_serial[PLOT_NVIEWS]; /* serial the cached data is for, -1 none */
 	int sweep_failed[PLOT_NVIEWS];
+	char sweep_err[PLOT_NVIEWS][200];
 } tui_app;
 
 /* 1 while the results lag behind the parameters (a long run computing). */
