@@ -23,6 +23,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 set(CURSES_NEED_NCURSES TRUE)
+set(CURSES_NEED_WIDE TRUE) # ncursesw: line drawing in UTF-8 locales
 find_package(Curses REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -42,9 +43,11 @@ add_library(vbix_engine STATIC
   src/sweep.c
 )
 target_include_directories(vbix_engine PUBLIC src)
-# the time-stepping loops gain ~15 % from -O3 (bench/bench.c)
+# the time-stepping loops gain ~15 % from -O3 (bench/bench.c); -fopenmp-simd
+# lets the reductions marked `omp simd` vectorise (no OpenMP runtime)
+target_compile_options(vbix_engine PRIVATE -fopenmp-simd)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  target_compile_options(vbix_engine PRIVATE -O3 -fopenmp-simd)
+  target_compile_options(vbix_engine PRIVATE -O3)
 endif()
 target_link_libraries(vbix_engine PUBLIC m Threads::Threads)
 
