@@ -278,7 +278,8 @@ static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
 		l->on_beam = xa >= 0.0 && xa <= p->L;
 		l->v = p->convective ? v : 0.0;
 		if (l->on_beam) {
-			modes_sample(m->md, xa, l->g, l->h);
+			/* Phi' only feeds the convective term (h stays zero without it) */
+			modes_sample(m->md, xa, l->g, p->convective ? l->h : NULL);
 			any = 1;
 		} else if (was_on) {
 			memset(l->g, 0, sizeof(double) * S->n);
