@@ -57,11 +57,47 @@ int ui_all_entries(const tui_ui *u, const vbix_param_info **out, int max)
 	return k;
 }
 
+/* The parameters pane showing the open scenario's declared parameters. */
+static void draw_scen_params(tui_ui *u, const tui_rect *r, int sel_attr)
+{
+	char val[96], line[256];
+	const tui_scen_form *f = &u->form;
+	snprintf(line, sizeof line, "Scenario %s%s", f->name, tui_scenario_running(&u->scen) ? "  [running]" : "");
+	pane_title(u, TUI_PANE_PARAMS, r, line);
+	int rows = r->h - 1, top = u->form_sel >= rows ? u->form_sel - rows + 1 : 0, nw = 4;
+	for (int i = 0; i < f->n; i++)
+		nw = (int)strlen(f->p[i].name) > nw ? (int)strlen(f->p[i].name) : nw;
+	if (nw > 18)
+		nw = 18;
+	for (int i = 0; i < rows && top + i < f->n; i++) {
+		int k = top + i;
+		tui_scen_form_value(f, k, val, sizeof val);
+		snprintf(line, sizeof line, "%c %-*.*s  %s%s", k == u->form_sel ? '>' : ' ', nw, nw, f->p[k].name, val,
+			 tui_scen_form_changed(f, k) ? " *" : "");
+		put_fit(r->y + 1 + i, r->x, r->w, line, k == u->form_sel ? sel_attr : 0);
+	}
+	const char *hint = u->form_wait ? "  reading its parameters ..."
+			   : f->n == 0   ? "  (no parameters declared)  O: model"
+					 : "  x: run  Enter: type  O: model params";
+	if (f->n < rows)
+		put_fit(r->y + 1 + f->n, r->x, r->w, hint, screen_attr(&u->caps, SCREEN_DIM));
+}
+
+/* 1 when the parameters take the whole left column (see ui.h). */
+int ui_left_full(const tui_ui *u)
+{
+	return u->scen_params ? u->form.n > TUI_NFRONT : u->all;
+}
+
 static void draw_params(tui_ui *u)
 {
 	const tui_rect *r = &u->lay.pane[TUI_PANE_PARAMS];
 	if (r->h == 0)
 		return;
+	if (u->scen_params) {
+		draw_scen_params(u, r, u->focus == TUI_PANE_PARAMS ? screen_attr(&u->caps, SCREEN_SELECT) : (int)A_BOLD);
+		return;
+	}
 	const vbix_params *res = u->app->model ? vbix_model_params(u->app->model) : NULL;
 	char val[96], line[256];
 	int sel_attr = u->focus == TUI_PANE_PARAMS ? screen_attr(&u->caps, SCREEN_SELECT) : (int)A_BOLD;
@@ -317,7 +353,7 @@ void ui_draw(tui_ui *u)
 		draw_menu(u, " presets (Enter loads, Esc closes) ", u->presets[0], sizeof u->presets[0], u->preset_desc, u->npresets,
 			  u->preset_sel);
 	else if (u->overlay == UI_SCENARIOS)
-		draw_menu(u, " scenarios (Enter runs on this case, Esc closes) ", u->scenarios[0],
+		draw_menu(u, " scenarios (Enter opens and runs it on this case, Esc closes) ", u->scenarios[0],
 			  sizeof u->scenarios[0], NULL, u->nscenarios, u->scenario_sel);
 	if (u->input)
 		draw_status(u); /* the cursor ends on the typed value */

@@ -3,6 +3,7 @@
  * output collects in a log the plot pane shows, Esc stops it through the
  * abort flag. */
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,7 +55,21 @@ static void *scenario_main(void *arg)
 	tui_scenario *s = arg;
 	struct timespec t0, t1;
 	clock_gettime(CLOCK_MONOTONIC, &t0);
-	s->rc = lua_scenario_run(s->path, &s->base, log_add, s, &s->abort_flag, &s->err);
+	if (s->describe) {
+		s->describe_rc = lua_scenario_describe(s->path, s->params, LUA_SCENARIO_MAX_PARAMS, &s->nparams, s->desc,
+						       sizeof s->desc, &s->describe_err);
+		atomic_store(&s->described, 1);
+		atomic_store(&s->describing, 0);
+	}
+	if (s->describe && s->describe_rc) {
+		s->rc = s->describe_rc;
+		s->err = s->describe_err;
+		log_add(s, s->err.msg);
+	} else if (s->abort_flag)
+		s->rc = vbix_fail(&s->err, VBIX_ECANCEL, "interrupted");
+	else
+		s->rc = lua_scenario_run_sets(s->path, &s->base, s->nsets ? s->setp : NULL, s->nsets, log_add, s,
+					      &s->abort_flag, &s->err);
 	clock_gettime(CLOCK_MONOTONIC, &t1);
 	s->ms = (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6;
 	atomic_store(&s->finished, 1);
@@ -68,11 +83,13 @@ int tui_scenario_list(char names[][128], int max)
 	return lua_scenario_list(names, max);
 }
 
-/* Starts scenario name over base on a background thread. */
-int tui_scenario_start(tui_scenario *s, const char *name, const vbix_params *base, vbix_error *err)
+static int start(tui_scenario *s, const char *name, const vbix_params *base, const char *const *sets, int nsets,
+		 int describe, vbix_error *err)
 {
-	if (s->started && !atomic_load(&s->finished))
-		return vbix_fail(err, VBIX_EINPUT, "a scenario is running (Esc stops it)");
+	if (tui_scenario_running(s))
+		return vbix_fail(err, VBIX_EINPUT, "a scenario is %s", s->abort_flag ? "still stopping" : "running (Esc stops it)");
+	if (nsets > LUA_SCENARIO_MAX_PARAMS)
+		return vbix_fail(err, VBIX_EINPUT, "at most %d values", LUA_SCENARIO_MAX_PARAMS);
 	tui_scenario_free(s);
 	snprintf(s->name, sizeof s->name, "%s", name);
 	if (name[0] == '/')
@@ -80,6 +97,19 @@ int tui_scenario_start(tui_scenario *s, const char *name, const vbix_params *bas
 	else
 		snprintf(s->path, sizeof s->path, "%s/%s", lua_scenario_dir(), name);
 	s->base = *base;
+	s->nsets = nsets;
+	for (int i = 0; i < nsets; i++) {
+		snprintf(s->sets[i], sizeof s->sets[i], "%s", sets[i]);
+		s->setp[i] = s->sets[i];
+	}
+	s->describe = describe;
+	s->taken = 0;
+	s->nparams = 0;
+	s->desc[0] = '\0';
+	s->describe_rc = 0;
+	vbix_error_clear(&s->describe_err);
+	atomic_store(&s->described, 0);
+	atomic_store(&s->describing, describe);
 	s->abort_flag = 0;
 	atomic_store(&s->finished, 0);
 	vbix_error_clear(&s->err);
@@ -88,11 +118,32 @@ int tui_scenario_start(tui_scenario *s, const char *name, const vbix_params *bas
 		pthread_mutex_init(&s->lock, NULL);
 		s->lock_ready = 1;
 	}
-	if (pthread_create(&s->thread, NULL, scenario_main, s) != 0)
+	if (pthread_create(&s->thread, NULL, scenario_main, s) != 0) {
+		atomic_store(&s->describing, 0);
 		return vbix_fail(err, VBIX_ENOMEM, "cannot start a thread for the scenario");
+	}
 	s->started = 1;
 	s->joined = 0;
 	return 0;
+}
+
+/* Starts scenario name over base on a background thread. */
+int tui_scenario_start(tui_scenario *s, const char *name, const vbix_params *base, vbix_error *err)
+{
+	return start(s, name, base, NULL, 0, 0, err);
+}
+
+/* tui_scenario_start with "name=value" values (copied). */
+int tui_scenario_start_sets(tui_scenario *s, const char *name, const vbix_params *base, const char *const *sets,
+			    int nsets, vbix_error *err)
+{
+	return start(s, name, base, sets, nsets, 0, err);
+}
+
+/* Reads the declarations on the thread, then runs with the defaults. */
+int tui_scenario_open(tui_scenario *s, const char *name, const vbix_params *base, vbix_error *err)
+{
+	return start(s, name, base, NULL, 0, 1, err);
 }
 
 /* 1 when the scenario has just finished (joined now). */
@@ -111,14 +162,21 @@ int tui_scenario_running(const tui_scenario *s)
 	return s->started && !s->joined;
 }
 
-/* Asks a running scenario to stop and waits for it. */
-void tui_scenario_stop(tui_scenario *s)
+static void stop(tui_scenario *s, int wait)
 {
 	if (!tui_scenario_running(s))
 		return;
 	s->abort_flag = 1;
+	if (!wait && atomic_load(&s->describing))
+		return; /* lua_scenario_describe has no abort flag: joined by poll */
 	pthread_join(s->thread, NULL);
 	s->joined = 1;
+}
+
+/* Asks a running scenario to stop; waits unless it is still describing. */
+void tui_scenario_stop(tui_scenario *s)
+{
+	stop(s, 0);
 }
 
 /* The last `lines` lines of the log (malloc'ed). */
@@ -146,7 +204,7 @@ char *tui_scenario_tail(tui_scenario *s, int lines)
 /* Stops a running scenario and frees its log. */
 void tui_scenario_free(tui_scenario *s)
 {
-	tui_scenario_stop(s);
+	stop(s, 1);
 	if (s->lock_ready)
 		pthread_mutex_lock(&s->lock);
 	free(s->log);
@@ -155,4 +213,226 @@ void tui_scenario_free(tui_scenario *s)
 	if (s->lock_ready)
 		pthread_mutex_unlock(&s->lock);
 	s->started = 0;
+}
+
+/* ---- the form: declared parameters and their edited values ---- */
+
+static int is_number(const lua_scenario_param *p)
+{
+	return p->type == LUA_SP_NUMBER || p->type == LUA_SP_INTEGER;
+}
+
+/* text as the canonical value of p (after lua_scenario_check accepted it):
+ * numbers without the unit and with %.10g, booleans true/false. */
+static void canonical(const lua_scenario_param *p, const char *text, char *out, size_t size)
+{
+	if (is_number(p)) {
+		double v = strtod(text, NULL);
+		snprintf(out, size, p->type == LUA_SP_INTEGER ? "%.0f" : "%.10g", v == 0 ? 0.0 : v);
+	} else if (p->type == LUA_SP_BOOL) {
+		int on = !strcmp(text, "true") || !strcmp(text, "on") || !strcmp(text, "yes") || !strcmp(text, "1");
+		snprintf(out, size, "%s", on ? "true" : "false");
+	} else
+		snprintf(out, size, "%s", text);
+}
+
+/* Loads the form (values = the defaults). */
+void tui_scen_form_load(tui_scen_form *f, const char *name, const char *desc, const lua_scenario_param *params,
+			int n)
+{
+	snprintf(f->name, sizeof f->name, "%s", name);
+	snprintf(f->desc, sizeof f->desc, "%s", desc ? desc : "");
+	f->n = n < 0 ? 0 : n > LUA_SCENARIO_MAX_PARAMS ? LUA_SCENARIO_MAX_PARAMS : n;
+	for (int i = 0; i < f->n; i++) {
+		f->p[i] = params[i];
+		canonical(&f->p[i], f->p[i].def, f->val[i], sizeof f->val[i]);
+	}
+	f->nundo = 0;
+}
+
+/* Hands the declarations read by tui_scenario_open to f once. */
+int tui_scen_form_take(tui_scenario *s, tui_scen_form *f)
+{
+	if (!s->started || !s->describe || s->taken || !atomic_load(&s->described))
+		return 0;
+	s->taken = 1;
+	if (s->describe_rc)
+		return -1;
+	tui_scen_form_load(f, s->name, s->desc, s->params, s->nparams);
+	return 1;
+}
+
+static void push_undo(tui_scen_form *f)
+{
+	if (f->nundo == TUI_SCEN_UNDO) {
+		memmove(f->undo[0], f->undo[1], sizeof f->undo[0] * (TUI_SCEN_UNDO - 1));
+		f->nundo--;
+	}
+	memcpy(f->undo[f->nundo++], f->val, sizeof f->val);
+}
+
+/* Validates text with lua_scenario_check and stores it. */
+int tui_scen_form_set(tui_scen_form *f, int i, const char *text, vbix_error *err)
+{
+	if (i < 0 || i >= f->n)
+		return vbix_fail(err, VBIX_EINPUT, "no such scenario parameter");
+	while (*text == ' ')
+		text++;
+	char t[64];
+	snprintf(t, sizeof t, "%s", text);
+	for (size_t n = strlen(t); n > 0 && t[n - 1] == ' ';)
+		t[--n] = '\0';
+	if (lua_scenario_check(&f->p[i], t, err) != VBIX_OK)
+		return -1;
+	char v[64];
+	canonical(&f->p[i], t, v, sizeof v);
+	if (strcmp(v, f->val[i])) {
+		push_undo(f);
+		snprintf(f->val[i], sizeof f->val[i], "%s", v);
+	}
+	return 0;
+}
+
+/* 1, 2 or 5 times a power of ten, the nearest to x > 0. */
+static double nice_step(double x)
+{
+	double e = pow(10, floor(log10(x))), m = x / e;
+	return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * e;
+}
+
+/* The step of a number: a twentieth of a declared range, else a tenth of
+ * the value (1 for zero). */
+static double number_step(const lua_scenario_param *p, double cur)
+{
+	if (isfinite(p->min) && isfinite(p->max) && p->max > p->min)
+		return nice_step((p->max - p->min) / 20);
+	double def = strtod(p->def, NULL);
+	if (isfinite(cur) && cur != 0)
+		return nice_step(fabs(cur) / 10);
+	if (isfinite(def) && def != 0)
+		return nice_step(fabs(def) / 10);
+	return 1;
+}
+
+/* Steps parameter i (see tui.h). */
+int tui_scen_form_step(tui_scen_form *f, int i, int steps, int big, vbix_error *err)
+{
+	if (i < 0 || i >= f->n)
+		return vbix_fail(err, VBIX_EINPUT, "no such scenario parameter");
+	const lua_scenario_param *p = &f->p[i];
+	char text[64];
+	if (p->type == LUA_SP_BOOL) {
+		int on = !strcmp(f->val[i], "true");
+		snprintf(text, sizeof text, "%s", (steps % 2) ? (on ? "false" : "true") : f->val[i]);
+	} else if (p->type == LUA_SP_STRING) {
+		if (!p->choices[0])
+			return vbix_fail(err, VBIX_EINPUT, "%s is text: Enter types a value", p->name);
+		char ch[LUA_SCENARIO_MAX_PARAMS * 2][64];
+		int n = 0, cur = 0;
+		for (const char *c = p->choices; *c && n < (int)(sizeof ch / sizeof ch[0]);) {
+			size_t len = strcspn(c, "|");
+			snprintf(ch[n], sizeof ch[n], "%.*s", (int)(len < 63 ? len : 63), c);
+			if (!strcmp(ch[n], f->val[i]))
+				cur = n;
+			n++;
+			c += len + (c[len] == '|');
+		}
+		snprintf(text, sizeof text, "%s", ch[((cur + steps) % n + n) % n]);
+	} else {
+		double cur = strtod(f->val[i], NULL), v;
+		if (p->type == LUA_SP_INTEGER)
+			v = cur + steps * (big ? 5 : 1);
+		else {
+			double st = number_step(p, cur);
+			v = round((cur + steps * st * (big ? 5 : 1)) / st) * st;
+			if (fabs(v) < st * 1e-9)
+				v = 0;
+		}
+		if (isfinite(p->min) && v < p->min)
+			v = p->min;
+		if (isfinite(p->max) && v > p->max)
+			v = p->max;
+		if (v == cur)
+			return vbix_fail(err, VBIX_EINPUT, "%s is at its %s %s%s%s", p->name, steps < 0 ? "minimum" : "maximum",
+					 f->val[i], p->unit[0] ? " " : "", p->unit);
+		snprintf(text, sizeof text, p->type == LUA_SP_INTEGER ? "%.0f" : "%.6g", v);
+	}
+	return tui_scen_form_set(f, i, text, err);
+}
+
+/* Undoes the last change of the form. */
+int tui_scen_form_undo(tui_scen_form *f, vbix_error *err)
+{
+	if (f->nundo == 0)
+		return vbix_fail(err, VBIX_EINPUT, "nothing to undo");
+	memcpy(f->val, f->undo[--f->nundo], sizeof f->val);
+	return 0;
+}
+
+/* 1 if parameter i differs from its default. */
+int tui_scen_form_changed(const tui_scen_form *f, int i)
+{
+	char d[64];
+	canonical(&f->p[i], f->p[i].def, d, sizeof d);
+	return strcmp(d, f->val[i]) != 0;
+}
+
+/* Back to the defaults (undoable). */
+int tui_scen_form_reset(tui_scen_form *f)
+{
+	int n = 0;
+	for (int i = 0; i < f->n; i++)
+		n += tui_scen_form_changed(f, i);
+	if (n == 0)
+		return 0;
+	push_undo(f);
+	for (int i = 0; i < f->n; i++)
+		canonical(&f->p[i], f->p[i].def, f->val[i], sizeof f->val[i]);
+	return n;
+}
+
+/* "name=value" for the values that differ from the defaults. */
+int tui_scen_form_sets(const tui_scen_form *f, char out[][128], int max)
+{
+	int n = 0;
+	for (int i = 0; i < f->n && n < max; i++)
+		if (tui_scen_form_changed(f, i))
+			snprintf(out[n++], 128, "%s=%s", f->p[i].name, f->val[i]);
+	return n;
+}
+
+/* Parameter i's value as shown. */
+void tui_scen_form_value(const tui_scen_form *f, int i, char *buf, size_t size)
+{
+	const lua_scenario_param *p = &f->p[i];
+	snprintf(buf, size, "%s%s%s", f->val[i], is_number(p) && p->unit[0] ? " " : "", is_number(p) ? p->unit : "");
+}
+
+/* Description, default and allowed values of parameter i. */
+void tui_scen_form_info(const tui_scen_form *f, int i, char *buf, size_t size)
+{
+	const lua_scenario_param *p = &f->p[i];
+	char allowed[200] = "";
+	if (p->type == LUA_SP_BOOL)
+		snprintf(allowed, sizeof allowed, "true|false");
+	else if (p->choices[0])
+		snprintf(allowed, sizeof allowed, "%s", p->choices);
+	else if (is_number(p) && (isfinite(p->min) || isfinite(p->max))) {
+		const char *u = p->unit[0] ? " " : "";
+		if (isfinite(p->min) && isfinite(p->max))
+			snprintf(allowed, sizeof allowed, "%g..%g%s%s", p->min, p->max, u, p->unit);
+		else if (isfinite(p->min))
+			snprintf(allowed, sizeof allowed, "%g%s%s or more", p->min, u, p->unit);
+		else
+			snprintf(allowed, sizeof allowed, "up to %g%s%s", p->max, u, p->unit);
+	} else if (p->type == LUA_SP_INTEGER)
+		snprintf(allowed, sizeof allowed, "any integer");
+	else if (is_number(p))
+		snprintf(allowed, sizeof allowed, "any number");
+	else
+		snprintf(allowed, sizeof allowed, "any text");
+	char def[64];
+	canonical(p, p->def, def, sizeof def);
+	snprintf(buf, size, "%s: %s; default %s%s%s; allowed %s", p->name, p->desc[0] ? p->desc : "(no description)",
+		 def, is_number(p) && p->unit[0] ? " " : "", is_number(p) ? p->unit : "", allowed);
 }

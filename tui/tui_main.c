@@ -60,6 +60,95 @@ static void describe_selected(tui_ui *u)
 	say(u, UI_MSG_INFO, "%s: %s; allowed %s", e->key, e->desc, range);
 }
 
+static void relayout(tui_ui *u);
+
+/* ---- the open scenario's parameters ---- */
+
+static void describe_form_sel(tui_ui *u)
+{
+	if (u->form_sel >= u->form.n)
+		return;
+	char info[400];
+	tui_scen_form_info(&u->form, u->form_sel, info, sizeof info);
+	say(u, UI_MSG_INFO, "%s", info);
+}
+
+/* 1 if the scenario's parameters can be edited now, else says why. */
+static int form_ready(tui_ui *u)
+{
+	if (u->form_wait) {
+		say(u, UI_MSG_INFO, "still reading the parameters of %s ...", u->form.name);
+		return 0;
+	}
+	if (u->form.n == 0) {
+		say(u, UI_MSG_INFO, "%s declares no parameters (x reruns it, O goes back)", u->form.name);
+		return 0;
+	}
+	return 1;
+}
+
+static void form_changed(tui_ui *u, int i)
+{
+	char val[96];
+	tui_scen_form_value(&u->form, i, val, sizeof val);
+	say(u, UI_MSG_INFO, "%s = %s  (x runs the scenario with it)", u->form.p[i].name, val);
+}
+
+static void step_form(tui_ui *u, int dir, int big)
+{
+	int steps = dir * (u->count ? u->count : 1);
+	u->count = 0;
+	if (!form_ready(u))
+		return;
+	vbix_error err;
+	if (tui_scen_form_step(&u->form, u->form_sel, steps, big, &err)) {
+		say(u, UI_MSG_ERROR, "%s", err.msg);
+		return;
+	}
+	form_changed(u, u->form_sel);
+}
+
+/* x: runs the open scenario with the edited values over the current case. */
+static void run_scenario(tui_ui *u)
+{
+	if (!u->form.name[0]) {
+		say(u, UI_MSG_ERROR, "no scenario open: o opens one");
+		return;
+	}
+	if (u->form_wait) {
+		say(u, UI_MSG_INFO, "still reading the parameters of %s ...", u->form.name);
+		return;
+	}
+	tui_scenario_stop(&u->scen);
+	char sets[LUA_SCENARIO_MAX_PARAMS][128];
+	const char *setp[LUA_SCENARIO_MAX_PARAMS];
+	int n = tui_scen_form_sets(&u->form, sets, LUA_SCENARIO_MAX_PARAMS);
+	char with[300] = "";
+	size_t used = 0;
+	for (int i = 0; i < n; i++) {
+		setp[i] = sets[i];
+		if (used < sizeof with) {
+			int w = snprintf(with + used, sizeof with - used, " %s", sets[i]);
+			used += w > 0 ? (size_t)w : 0;
+		}
+	}
+	vbix_error err;
+	if (tui_scenario_start_sets(&u->scen, u->form.name, &u->app->params, setp, n, &err)) {
+		say(u, UI_MSG_ERROR, "scenario %s: %s", u->form.name, err.msg);
+		return;
+	}
+	u->show_log = 1;
+	u->plot_dirty = 1;
+	say(u, UI_MSG_INFO, "running %s with%s", u->form.name, n ? with : " its defaults");
+}
+
+static void set_scen_params(tui_ui *u, int on)
+{
+	u->scen_params = on;
+	u->focus = TUI_PANE_PARAMS;
+	relayout(u);
+}
+
 /* ---- the plot ---- */
 
 static void gp_start(tui_ui *u)
@@ -270,6 +359,13 @@ static void finish_input(tui_ui *u)
 		return;
 	}
 	vbix_error err;
+	if (u->input_scen) {
+		if (tui_scen_form_set(&u->form, u->form_sel, t, &err))
+			say(u, UI_MSG_ERROR, "refused: %s (old value kept)", err.msg);
+		else
+			form_changed(u, u->form_sel);
+		return;
+	}
 	if (tui_app_set(u->app, u->input_key, t, &err)) {
 		say(u, UI_MSG_ERROR, "refused: %s (old value kept)", err.msg);
 		return;
@@ -336,13 +432,18 @@ static void scenarios_key(tui_ui *u, int ch)
 		return;
 	vbix_error err;
 	const char *name = u->scenarios[u->scenario_sel];
-	if (tui_scenario_start(&u->scen, name, &u->app->params, &err)) {
+	tui_scenario_stop(&u->scen);
+	if (tui_scenario_open(&u->scen, name, &u->app->params, &err)) {
 		say(u, UI_MSG_ERROR, "scenario %s: %s", name, err.msg);
 		return;
 	}
+	tui_scen_form_load(&u->form, name, "", NULL, 0);
+	u->form_wait = 1;
+	u->form_sel = 0;
 	u->show_log = 1;
 	u->plot_dirty = 1;
-	say(u, UI_MSG_INFO, "running %s on the current case (files go to the current directory)", name);
+	set_scen_params(u, 1);
+	say(u, UI_MSG_INFO, "running %s on the current case with its defaults (files go to the current directory)", name);
 }
 
 static void presets_key(tui_ui *u, int ch)
@@ -375,7 +476,7 @@ static void next_pane(tui_ui *u, int dir)
 static void relayout(tui_ui *u)
 {
 	getmaxyx(stdscr, u->lines, u->cols);
-	tui_layout_compute(u->cols, u->lines, u->all, u->zoom, &u->lay);
+	tui_layout_compute(u->cols, u->lines, ui_left_full(u), u->zoom, &u->lay);
 	if (u->lay.pane[u->focus].h == 0)
 		next_pane(u, 1);
 	u->plot_dirty = 1;
@@ -404,7 +505,12 @@ static int handle_mouse(tui_ui *u)
 			continue;
 		u->focus = p;
 		int row = ev.y - r->y - 1;
-		if (p == TUI_PANE_PARAMS && row >= 0) {
+		if (p == TUI_PANE_PARAMS && row >= 0 && u->scen_params) {
+			if (row < u->form.n) {
+				u->form_sel = row;
+				describe_form_sel(u);
+			}
+		} else if (p == TUI_PANE_PARAMS && row >= 0) {
 			if (!u->all && row < TUI_NFRONT)
 				u->sel = row;
 			else if (u->all)
@@ -482,6 +588,11 @@ static int handle_key(tui_ui *u, int ch)
 			u->results_top += d;
 			if (u->results_top < 0)
 				u->results_top = 0;
+		} else if (u->scen_params) {
+			if (u->form.n > 0) {
+				u->form_sel = (u->form_sel + d + u->form.n) % u->form.n;
+				describe_form_sel(u);
+			}
 		} else if (u->all) {
 			u->all_sel += d;
 			if (u->all_sel < 0)
@@ -514,20 +625,37 @@ static int handle_key(tui_ui *u, int ch)
 			a->quant = ((a->quant + d * (u->count ? u->count : 1)) % n + n) % n;
 			u->count = 0;
 			u->plot_dirty = 1;
-		} else
+		} else if (u->scen_params)
+			step_form(u, d, act == TUI_A_INC_BIG || act == TUI_A_DEC_BIG);
+		else
 			step_selected(u, d, act == TUI_A_INC_BIG || act == TUI_A_DEC_BIG);
 		break;
 	}
 	case TUI_A_ENTER: {
+		if (u->scen_params) {
+			if (!form_ready(u))
+				break;
+			u->input = 1;
+			u->input_scen = 1;
+			snprintf(u->input_key, sizeof u->input_key, "%s", u->form.p[u->form_sel].name);
+			u->input_buf[0] = '\0';
+			break;
+		}
 		const vbix_param_info *e = selected(u);
 		if (!e)
 			break;
 		u->input = 1;
+		u->input_scen = 0;
 		snprintf(u->input_key, sizeof u->input_key, "%s", e->key);
 		u->input_buf[0] = '\0';
 		break;
 	}
 	case TUI_A_ALL_PARAMS:
+		if (u->scen_params) {
+			set_scen_params(u, 0);
+			say(u, UI_MSG_INFO, "model parameters (O: the scenario's)");
+			break;
+		}
 		u->all = !u->all;
 		u->focus = TUI_PANE_PARAMS;
 		if (u->all) {
@@ -587,12 +715,27 @@ static int handle_key(tui_ui *u, int ch)
 		u->overlay = UI_PRESETS;
 		break;
 	case TUI_A_RESET:
+		if (u->scen_params) {
+			if (!form_ready(u))
+				break;
+			int n = tui_scen_form_reset(&u->form);
+			say(u, UI_MSG_INFO, "%s: %d value%s back to the defaults%s", u->form.name, n, n == 1 ? "" : "s",
+			    n ? " (u undoes)" : "");
+			break;
+		}
 		if (tui_app_replace(a, &a->preset_params, &err))
 			say(u, UI_MSG_ERROR, "%s", err.msg);
 		else
 			changed(u, "reset to the preset (u undoes)");
 		break;
 	case TUI_A_UNDO:
+		if (u->scen_params) {
+			if (tui_scen_form_undo(&u->form, &err))
+				say(u, UI_MSG_ERROR, "%s: %s", u->form.name, err.msg);
+			else
+				say(u, UI_MSG_INFO, "undone (scenario parameters)");
+			break;
+		}
 		if (tui_app_undo(a, &err))
 			say(u, UI_MSG_ERROR, "%s", err.msg);
 		else
@@ -614,11 +757,26 @@ static int handle_key(tui_ui *u, int ch)
 		u->nscenarios = tui_scenario_list(u->scenarios, UI_MAX_SCENARIOS);
 		u->overlay = UI_SCENARIOS;
 		break;
+	case TUI_A_SCEN_PARAMS:
+		if (!u->form.name[0]) {
+			say(u, UI_MSG_ERROR, "no scenario open: o opens one");
+			break;
+		}
+		set_scen_params(u, !u->scen_params);
+		if (u->scen_params && !u->form_wait && u->form.n)
+			describe_form_sel(u);
+		else
+			say(u, UI_MSG_INFO, "%s", u->scen_params ? "scenario parameters (O: back to the model's)"
+							 : "model parameters (O: the scenario's)");
+		break;
+	case TUI_A_SCEN_RUN:
+		run_scenario(u);
+		break;
 	case TUI_A_CANCEL:
 		u->count = 0;
 		if (tui_scenario_running(&u->scen)) {
 			tui_scenario_stop(&u->scen);
-			say(u, UI_MSG_INFO, "scenario stopped");
+			say(u, UI_MSG_INFO, "%s", tui_scenario_running(&u->scen) ? "stopping the scenario ..." : "scenario stopped");
 			u->plot_dirty = 1;
 		} else if (u->show_log) {
 			u->show_log = 0;
@@ -632,6 +790,9 @@ static int handle_key(tui_ui *u, int ch)
 		} else if (u->zoom >= 0) {
 			u->zoom = -1;
 			relayout(u);
+		} else if (u->scen_params) {
+			set_scen_params(u, 0);
+			say(u, UI_MSG_INFO, "model parameters (O: the scenario's)");
 		} else if (u->all) {
 			u->all = 0;
 			relayout(u);
@@ -705,12 +866,30 @@ static int run_loop(tui_ui *u, long max_frames)
 			say(u, UI_MSG_ERROR, "the run failed: %s", perr.msg);
 		else if (was_busy && !tui_app_busy(u->app) && u->msg_kind != UI_MSG_ERROR)
 			say(u, UI_MSG_INFO, "results updated (computed in %.0f ms in the background)", u->app->recompute_ms);
+		if (u->form_wait) {
+			int got = tui_scen_form_take(&u->scen, &u->form);
+			if (got) {
+				u->form_wait = 0;
+				u->form_sel = 0;
+				if (got < 0) {
+					say(u, UI_MSG_ERROR, "cannot read the parameters of %s: %s", u->form.name,
+					    u->scen.describe_err.msg);
+					u->form.name[0] = '\0';
+					u->scen_params = 0;
+				} else
+					say(u, UI_MSG_INFO, "%s: %s", u->form.name, u->form.desc[0] ? u->form.desc : "(no description)");
+				relayout(u);
+			}
+		}
 		if (tui_scenario_poll(&u->scen)) {
 			u->plot_dirty = 1;
-			if (u->scen.rc)
+			if (u->scen.rc && u->scen.err.code == VBIX_ECANCEL)
+				say(u, UI_MSG_INFO, "scenario %s stopped", u->scen.name);
+			else if (u->scen.rc)
 				say(u, UI_MSG_ERROR, "scenario %s: %s", u->scen.name, u->scen.err.msg);
 			else
-				say(u, UI_MSG_INFO, "scenario %s finished in %.1f s", u->scen.name, u->scen.ms / 1000);
+				say(u, UI_MSG_INFO, "scenario %s finished in %.1f s%s", u->scen.name, u->scen.ms / 1000,
+				    u->scen_params && u->form.n ? " (edit its parameters, x reruns)" : "");
 		}
 		if (tui_export_poll(&u->exp)) {
 			if (u->exp.rc)

@@ -45,6 +45,11 @@ typedef struct {
 	tui_scenario scen;
 	int show_log;      /* the plot pane shows the scenario's output */
 	unsigned scen_gen; /* output generation drawn */
+	tui_scen_form form; /* the open scenario's declared parameters */
+	int scen_params;   /* the parameters pane shows them */
+	int form_sel;
+	int form_wait;     /* the worker is still reading them */
+	int input_scen;    /* the value typed is for a scenario parameter */
 	tui_export exp;    /* a PNG/SVG/PDF being written */
 	/* plot */
 	gp_session *gp;
@@ -68,6 +73,10 @@ typedef struct {
 /* Entries of the full parameter list (registry order, unused extra cracks
  * and TMDs left out); returns their count. */
 int ui_all_entries(const tui_ui *u, const vbix_param_info **out, int max);
+
+/* 1 when the parameters take the whole left column (the full registry,
+ * or more scenario parameters than the front pane holds). */
+int ui_left_full(const tui_ui *u);
 
 /* Draws the whole screen (no refresh). */
 void ui_draw(tui_ui *u);

@@ -371,6 +371,184 @@ static void test_app(void)
 	free(a);
 }
 
+/* Writes text to a new temporary .lua file; returns its path in buf. */
+static const char *temp_scenario(char *buf, size_t size, const char *tag, const char *text)
+{
+	snprintf(buf, size, "/tmp/vbix-test-tui-%ld-%s.lua", (long)getpid(), tag);
+	FILE *f = fopen(buf, "w");
+	if (f) {
+		fputs(text, f);
+		fclose(f);
+	}
+	return buf;
+}
+
+/* Waits (up to about 20 s) for a scenario to finish; returns 1 if it did. */
+static int scenario_wait(tui_scenario *s)
+{
+	for (int i = 0; i < 4000; i++) {
+		if (tui_scenario_poll(s))
+			return 1;
+		usleep(5000);
+	}
+	return 0;
+}
+
+static int log_has(tui_scenario *s, const char *text)
+{
+	char *t = tui_scenario_tail(s, 100);
+	int has = strstr(t, text) != NULL;
+	free(t);
+	return has;
+}
+
+/* The open scenario's parameters: read on the worker, edited like the
+ * model's (steps, typed values checked as --set, undo, reset), and the
+ * edited values reach the next run. */
+static void test_scenario_form(void)
+{
+	char path[256], bad[256], slow[256];
+	temp_scenario(path, sizeof path, "params",
+		      "local P = vbix.params{\n"
+		      "  description = 'a test scenario',\n"
+		      "  {'speed', 80.0, 'km/h', 'a speed', min = 10, max = 200},\n"
+		      "  {'n', 3, '', 'a count', min = 1, max = 9},\n"
+		      "  {'fast', false, '', 'coarse'},\n"
+		      "  {'what', 'disp', '', 'quantity', choices = {'disp', 'vel', 'acc'}},\n"
+		      "  {'label', 'x', '', 'free text'},\n"
+		      "  {'tol', 0.001, '', 'a tolerance', min = 0},\n"
+		      "}\n"
+		      "print(string.format('speed=%g n=%d fast=%s what=%s label=%s tol=%g', P.speed, P.n,\n"
+		      "  tostring(P.fast), P.what, P.label, P.tol))\n");
+	tui_scenario *s = calloc(1, sizeof *s);
+	tui_scen_form *f = calloc(1, sizeof *f);
+	vbix_params base;
+	vbix_params_default(&base);
+	vbix_error err;
+	CHECK(tui_scen_form_take(s, f) == 0, "nothing to take before a scenario");
+	CHECK(tui_scenario_open(s, path, &base, &err) == 0, "open: %s", err.msg);
+	CHECK(scenario_wait(s), "the opened scenario finishes");
+	CHECK(s->rc == 0, "runs with its defaults: %s", s->err.msg);
+	CHECK(log_has(s, "speed=80 n=3 fast=false what=disp label=x tol=0.001"), "default values in the output");
+	CHECK(tui_scen_form_take(s, f) == 1, "declarations handed over");
+	CHECK(tui_scen_form_take(s, f) == 0, "only once");
+	CHECK(f->n == 6 && !strcmp(f->desc, "a test scenario"), "6 parameters and the description (%d, %s)", f->n,
+	      f->desc);
+	CHECK(!strcmp(f->p[0].name, "speed") && f->p[1].type == LUA_SP_INTEGER && f->p[2].type == LUA_SP_BOOL,
+	      "names and types");
+	char buf[400];
+	tui_scen_form_value(f, 0, buf, sizeof buf);
+	CHECK(!strcmp(buf, "80 km/h"), "value with unit: %s", buf);
+	tui_scen_form_info(f, 0, buf, sizeof buf);
+	CHECK(strstr(buf, "a speed") && strstr(buf, "default 80 km/h") && strstr(buf, "10..200 km/h"), "info: %s", buf);
+	tui_scen_form_info(f, 3, buf, sizeof buf);
+	CHECK(strstr(buf, "disp|vel|acc") != NULL, "choices in the info: %s", buf);
+	char sets[LUA_SCENARIO_MAX_PARAMS][128];
+	CHECK(tui_scen_form_sets(f, sets, LUA_SCENARIO_MAX_PARAMS) == 0, "no changes, no values");
+
+	/* numbers: a twentieth of the range, rounded to 1-2-5 */
+	CHECK(tui_scen_form_step(f, 0, 1, 0, &err) == 0 && !strcmp(f->val[0], "90"), "speed + : %s", f->val[0]);
+	CHECK(tui_scen_form_step(f, 0, 1, 1, &err) == 0 && !strcmp(f->val[0], "140"), "speed big + : %s", f->val[0]);
+	CHECK(tui_scen_form_step(f, 0, 9, 1, &err) == 0 && !strcmp(f->val[0], "200"), "clamped to the max: %s",
+	      f->val[0]);
+	CHECK(tui_scen_form_step(f, 0, 1, 0, &err) != 0 && strstr(err.msg, "maximum"), "at the max: %s", err.msg);
+	/* typed values are checked like --set; a refusal keeps the old value */
+	CHECK(tui_scen_form_set(f, 0, "300", &err) != 0 && strstr(err.msg, "allowed"), "300 refused: %s", err.msg);
+	CHECK(!strcmp(f->val[0], "200"), "old value kept");
+	CHECK(tui_scen_form_set(f, 0, "fast", &err) != 0 && strstr(err.msg, "not a number"), "text refused: %s",
+	      err.msg);
+	CHECK(tui_scen_form_set(f, 0, " 120 km/h ", &err) == 0 && !strcmp(f->val[0], "120"), "unit accepted: %s",
+	      f->val[0]);
+	/* integers by 1, not below the min; 2.5 refused */
+	CHECK(tui_scen_form_step(f, 1, 1, 0, &err) == 0 && !strcmp(f->val[1], "4"), "n + : %s", f->val[1]);
+	CHECK(tui_scen_form_step(f, 1, -9, 0, &err) == 0 && !strcmp(f->val[1], "1"), "n clamped to 1: %s", f->val[1]);
+	CHECK(tui_scen_form_set(f, 1, "2.5", &err) != 0 && strstr(err.msg, "integer"), "2.5 refused: %s", err.msg);
+	CHECK(tui_scen_form_set(f, 1, "4", &err) == 0, "n = 4");
+	/* booleans toggle, choices cycle, free text only typed */
+	CHECK(tui_scen_form_step(f, 2, 1, 0, &err) == 0 && !strcmp(f->val[2], "true"), "fast toggles");
+	CHECK(tui_scen_form_set(f, 2, "maybe", &err) != 0, "maybe refused: %s", err.msg);
+	CHECK(tui_scen_form_set(f, 2, "off", &err) == 0 && !strcmp(f->val[2], "false"), "off = false");
+	CHECK(tui_scen_form_step(f, 2, -1, 0, &err) == 0 && !strcmp(f->val[2], "true"), "toggles back");
+	CHECK(tui_scen_form_step(f, 3, 1, 0, &err) == 0 && !strcmp(f->val[3], "vel"), "choices cycle: %s", f->val[3]);
+	CHECK(tui_scen_form_step(f, 3, -2, 0, &err) == 0 && !strcmp(f->val[3], "acc"), "and wrap: %s", f->val[3]);
+	CHECK(tui_scen_form_set(f, 3, "jerk", &err) != 0 && strstr(err.msg, "disp|vel|acc"), "not a choice: %s",
+	      err.msg);
+	CHECK(tui_scen_form_step(f, 4, 1, 0, &err) != 0 && strstr(err.msg, "Enter"), "text is typed: %s", err.msg);
+	CHECK(tui_scen_form_set(f, 4, "hello", &err) == 0, "text typed");
+	/* relative steps without a range */
+	CHECK(tui_scen_form_step(f, 5, 1, 0, &err) == 0 && !strcmp(f->val[5], "0.0011"), "tol + : %s", f->val[5]);
+	CHECK(tui_scen_form_step(f, 5, -1, 0, &err) == 0 && !strcmp(f->val[5], "0.001"), "tol - : %s", f->val[5]);
+	/* undo, reset */
+	CHECK(tui_scen_form_undo(f, &err) == 0 && !strcmp(f->val[5], "0.0011"), "undo: %s", f->val[5]);
+	CHECK(tui_scen_form_undo(f, &err) == 0 && !strcmp(f->val[5], "0.001"), "undo again");
+	CHECK(tui_scen_form_changed(f, 0) && !tui_scen_form_changed(f, 5), "changed marks");
+	int n = tui_scen_form_sets(f, sets, LUA_SCENARIO_MAX_PARAMS);
+	CHECK(n == 5, "5 values differ from the defaults (%d)", n);
+	CHECK(n >= 1 && !strcmp(sets[0], "speed=120"), "speed=120: %s", sets[0]);
+	CHECK(tui_scen_form_reset(f) == 5 && !tui_scen_form_changed(f, 0), "reset to the defaults");
+	CHECK(tui_scen_form_reset(f) == 0, "nothing more to reset");
+	CHECK(tui_scen_form_undo(f, &err) == 0 && !strcmp(f->val[0], "120"), "reset undone");
+	for (int i = 0; i < 100; i++)
+		tui_scen_form_step(f, 1, i % 2 ? 1 : -1, 0, &err);
+	int undos = 0;
+	while (tui_scen_form_undo(f, &err) == 0)
+		undos++;
+	CHECK(undos == TUI_SCEN_UNDO, "undo keeps the last %d changes (%d)", TUI_SCEN_UNDO, undos);
+	CHECK(strstr(err.msg, "nothing to undo") != NULL, "then nothing: %s", err.msg);
+	tui_scen_form_set(f, 0, "120", &err);
+	tui_scen_form_set(f, 1, "4", &err);
+	tui_scen_form_set(f, 2, "true", &err);
+	tui_scen_form_set(f, 3, "acc", &err);
+	tui_scen_form_set(f, 4, "hello", &err);
+
+	/* the edited values reach the run */
+	n = tui_scen_form_sets(f, sets, LUA_SCENARIO_MAX_PARAMS);
+	const char *setp[LUA_SCENARIO_MAX_PARAMS];
+	for (int i = 0; i < n; i++)
+		setp[i] = sets[i];
+	CHECK(tui_scenario_start_sets(s, path, &base, setp, n, &err) == 0, "rerun: %s", err.msg);
+	memset(sets, 0, sizeof sets); /* the scenario keeps its own copy */
+	CHECK(scenario_wait(s) && s->rc == 0, "rerun finishes: %s", s->err.msg);
+	CHECK(log_has(s, "speed=120 n=4 fast=true what=acc label=hello tol=0.001"), "edited values in the output");
+	CHECK(!log_has(s, "speed=80"), "the log starts afresh");
+	CHECK(tui_scen_form_take(s, f) == 0 && f->n == 6, "a rerun does not reload the form");
+
+	/* a script with an error: the declarations cannot be read, no crash */
+	temp_scenario(bad, sizeof bad, "bad", "local x = = 1\n");
+	CHECK(tui_scenario_open(s, bad, &base, &err) == 0, "open a broken scenario");
+	CHECK(scenario_wait(s) && s->rc != 0, "it fails");
+	CHECK(tui_scen_form_take(s, f) == -1 && strstr(s->describe_err.msg, "bad.lua"), "describe error: %s",
+	      s->describe_err.msg);
+	CHECK(log_has(s, "bad.lua"), "the error is in the log");
+	/* Esc during a run stops it at once */
+	temp_scenario(slow, sizeof slow, "slow", "local P = vbix.params{{'k', 1, '', 'k'}}\nwhile true do end\n");
+	CHECK(tui_scenario_open(s, slow, &base, &err) == 0, "open an endless scenario");
+	for (int i = 0; i < 2000 && !atomic_load(&s->described); i++)
+		usleep(2000);
+	tui_scen_form_take(s, f);
+	CHECK(f->n == 1 && !strcmp(f->p[0].name, "k"), "its parameter read");
+	CHECK(tui_scenario_start_sets(s, slow, &base, NULL, 0, &err) != 0 && strstr(err.msg, "running"),
+	      "no second run while one runs: %s", err.msg);
+	tui_scenario_stop(s);
+	CHECK(!tui_scenario_running(s) && s->rc != 0 && s->err.code == VBIX_ECANCEL, "stopped: %s", s->err.msg);
+	/* while the declarations are read (not interruptible) stop only asks */
+	temp_scenario(slow, sizeof slow, "slow", "while true do end\n");
+	CHECK(tui_scenario_open(s, slow, &base, &err) == 0, "open a scenario looping before its declarations");
+	usleep(20000);
+	tui_scenario_stop(s);
+	int pending = tui_scenario_running(s);
+	CHECK(tui_scenario_start(s, slow, &base, &err) != 0 && strstr(err.msg, "stopping"),
+	      "no new run while stopping (%d): %s", pending, err.msg);
+	CHECK(scenario_wait(s), "joined by poll once the budget runs out");
+	CHECK(!tui_scenario_running(s) && s->rc != 0, "it ended with an error: %s", s->err.msg);
+	tui_scenario_free(s);
+	unlink(path);
+	unlink(bad);
+	unlink(slow);
+	free(s);
+	free(f);
+}
+
 int main(void)
 {
 	test_layout();
@@ -379,5 +557,6 @@ int main(void)
 	test_steps();
 	test_cplot();
 	test_app();
+	test_scenario_form();
 	return check_summary();
 }
