@@ -3,8 +3,9 @@
 # depth and see the frequency ratio fall, change the speed and see the
 # peaks change, set the TMD mass ratio to zero and see the control % vanish,
 # cycle plots and views, export a PNG (or, without gnuplot, see the hint)
-# and a CSV, type an invalid value and see the refusal, resize small and
-# back, undo, presets, help, quit. MODE "none" hides gnuplot from PATH.
+# and a CSV, type an invalid value and see the refusal, run Lua scenarios
+# and edit one's declared parameters, resize small and back, undo,
+# presets, help, quit. MODE "none" hides gnuplot from PATH.
 VBIX=$1
 MODE=${2:-gnuplot}
 source "$(dirname "$0")/lib.sh"
@@ -25,6 +26,15 @@ press() {
 	keys "$@"
 	wait_for "$text"
 	echo "   ($* -> '$text' on screen after $(( $(ms) - t0 )) ms)"
+}
+
+# wait_prompt NAME: until the status line is the empty prompt "NAME = "
+wait_prompt() {
+	local limit=$(( $(ms) + 10000 ))
+	while ! screen | grep -qxE -- "$1 = *"; do
+		[ "$(ms)" -gt "$limit" ] && fail "timed out waiting for the prompt '$1 = '"
+		sleep 0.02
+	done
 }
 
 # a bad --set is refused before curses starts
@@ -183,13 +193,54 @@ wait_for "Peaks"
 ok "help, presets, all parameters, Tab, Ctrl-L"
 
 # a Lua scenario from the explorer: Table 3 in the plot pane
-press "scenarios (Enter runs" o
+press "scenarios (Enter opens" o
 keys j j j j j j j
 wait_for "> paper/table3.lua"
 press "finished in" Enter
 wait_for "largest difference"
+wait_for ">Scenario paper/table3.lua"
 press "Plot 1/15" n
 ok "scenario paper/table3.lua ran inside the explorer"
+
+# its declared parameters: step one, refuse a bad value, type one, toggle a
+# boolean, rerun with them (x) and see them in the output
+press "o O x" "?"
+keys Escape
+wait_gone "vbix explorer: keys"
+press "scenarios (Enter opens" o
+keys j j
+wait_for "> teaching/crack_frequencies.lua"
+press "finished in" Enter
+wait_for ">Scenario teaching/crack_frequencies.lua"
+wait_for "3. the same crack (CDR 0.30 at 18 m)"
+wait_for "> cdr"
+screen | grep -qE "^> cdr +0\.3 " || fail "cdr default: $(row '> cdr')"
+screen | grep -qE "^  x +18 m " || fail "x default"
+press "cdr = 0.35" +
+row "> cdr" | grep -q "0.35 \*" || fail "cdr not stepped: $(row '> cdr')"
+keys Enter
+wait_prompt "cdr"
+keys -l "2"
+press "refused: cdr=2: allowed [0.01, 0.9]" Enter
+row "> cdr" | grep -q "0.35" || fail "old value not kept: $(row '> cdr')"
+ok "scenario parameter stepped, bad value refused: $(row refused | cut -c1-70)"
+keys Enter
+wait_prompt "cdr"
+keys -l "0.2"
+press "cdr = 0.2  (x runs" Enter
+keys j j
+wait_for "> fast"
+press "fast = true" +
+press "running teaching/crack_frequencies.lua with cdr=0.2 fast=true" x
+wait_for "finished in" 20
+wait_for "3. the same crack (CDR 0.20 at 18 m)"
+wait_gone "CDR 0.30"
+ok "rerun with cdr=0.2 fast=true: $(row '3. the same crack' | sed 's/.*\(3. the\)/\1/' | cut -c1-40)"
+press "> crack depth (CDR)" O
+press "> fast" O
+press "Plot 1/15" Escape
+press "> crack depth (CDR)" Escape
+ok "back to the model parameters, the explorer keeps running"
 
 # reset to the preset
 press "reset to the preset" r
