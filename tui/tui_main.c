@@ -506,8 +506,9 @@ static int handle_mouse(tui_ui *u)
 		u->focus = p;
 		int row = ev.y - r->y - 1;
 		if (p == TUI_PANE_PARAMS && row >= 0 && u->scen_params) {
-			if (row < u->form.n) {
-				u->form_sel = row;
+			int rows = r->h - 1, top = u->form_sel >= rows ? u->form_sel - rows + 1 : 0;
+			if (top + row < u->form.n) {
+				u->form_sel = top + row;
 				describe_form_sel(u);
 			}
 		} else if (p == TUI_PANE_PARAMS && row >= 0) {
@@ -606,7 +607,7 @@ static int handle_key(tui_ui *u, int ch)
 	}
 	case TUI_A_PGUP:
 	case TUI_A_PGDN:
-		if (u->all) {
+		if (u->all && !u->scen_params) {
 			int page = u->lay.pane[TUI_PANE_PARAMS].h - 2;
 			u->all_sel += act == TUI_A_PGUP ? -page : page;
 			if (u->all_sel < 0)
