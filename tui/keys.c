@@ -34,7 +34,7 @@ static const tui_key keys[] = {
 	{{'f', 0}, "f", TUI_A_PHASE, NULL, "peaks: overall, on the span (passage), free phase"},
 	{{'C', 0}, "C", TUI_A_EXPORT_CSV, "CSV", "export the run's time histories to CSV"},
 	{{'p', KEY_F(2), 0}, "p F2", TUI_A_PRESETS, "Preset", "presets menu"},
-	{{'o', 0}, "o O x", TUI_A_SCENARIO, NULL, "Lua scenario: o menu, O its parameters, x (re)run"},
+	{{'o', 0}, "o O x F9", TUI_A_SCENARIO, NULL, "Lua scenario: o menu, O its parameters, x (re)run"},
 	{{'O', 0}, "O", TUI_A_SCEN_PARAMS, NULL, NULL},
 	{{'x', KEY_F(9), 0}, "x F9", TUI_A_SCEN_RUN, NULL, NULL},
 	{{'r', 0}, "r", TUI_A_RESET, "Reset", "reset to the preset (or the scenario's defaults)"},
