@@ -7,7 +7,7 @@
 local P = vbix.params{
 	description = "Fig. 3: intact vs cracked (CDR 0.35 at 18 m) response of the bridge and the vehicle",
 	{"cdr", 0.35, "", "crack depth ratio", min = 0, max = 0.95},
-	{"x", 18, "m", "crack location", min = 0},
+	{"x", 18.0, "m", "crack location", min = 0},
 	{"fast", false, "", "coarser plots (every 8th step)"},
 }
 

@@ -7,7 +7,7 @@
 local P = vbix.params{
 	description = "Figs. 5-6: bridge and vehicle response with and without a TMD (intact beam, mu 3 %)",
 	{"mu", 0.03, "", "TMD mass ratio (against the intact modal mass m L / 2)", min = 0.001, max = 0.2},
-	{"t_free", 10, "s", "length of the free vibration after the vehicle leaves", min = 1},
+	{"t_free", 10.0, "s", "length of the free vibration after the vehicle leaves", min = 1},
 	{"fast", false, "", "coarser plots (every 8th step)"},
 }
 

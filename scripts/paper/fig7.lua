@@ -5,9 +5,9 @@
 -- over the whole run. Writes fig7.csv and fig7.png.
 local P = vbix.params{
 	description = "Fig. 7: peak response control vs vehicle speed, intact beam",
-	{"vmin", 40, "km/h", "lowest speed", min = 1},
-	{"vmax", 120, "km/h", "highest speed", min = 1},
-	{"step", 2, "km/h", "speed step", min = 0.1},
+	{"vmin", 40.0, "km/h", "lowest speed", min = 1},
+	{"vmax", 120.0, "km/h", "highest speed", min = 1},
+	{"step", 2.0, "km/h", "speed step", min = 0.1},
 	{"fast", false, "", "speed step 20 km/h"},
 }
 

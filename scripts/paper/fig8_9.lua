@@ -7,9 +7,9 @@
 -- Writes fig8_9.csv, fig8_<quantity>.png and fig9_<quantity>.png.
 local P = vbix.params{
 	description = "Figs. 8-9: peak response control vs speed and crack depth, bridge and vehicle",
-	{"vmin", 40, "km/h", "lowest speed", min = 1},
-	{"vmax", 120, "km/h", "highest speed", min = 1},
-	{"step", 2, "km/h", "speed step", min = 0.1},
+	{"vmin", 40.0, "km/h", "lowest speed", min = 1},
+	{"vmax", 120.0, "km/h", "highest speed", min = 1},
+	{"step", 2.0, "km/h", "speed step", min = 0.1},
 	{"cdr_max", 0.35, "", "deepest crack", min = 0, max = 0.9},
 	{"fast", false, "", "speed step 20 km/h and CDR 0, 0.2, 0.35"},
 }

@@ -7,7 +7,7 @@
 -- a closed form.) Writes braking.csv and braking.png.
 local P = vbix.params{
 	description = "Braking on the bridge: a truck stops on the span; compared with a constant-speed crossing",
-	{"decel", 4, "m/s^2", "braking deceleration", min = 0.5, max = 10},
+	{"decel", 4.0, "m/s^2", "braking deceleration", min = 0.5, max = 10},
 	{"fast", false, "", "coarser plots"},
 }
 

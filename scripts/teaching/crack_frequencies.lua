@@ -7,7 +7,7 @@
 local P = vbix.params{
 	description = "How a crack lowers the natural frequencies: depth, position and crack model",
 	{"cdr", 0.3, "", "crack depth ratio for the position study", min = 0.01, max = 0.9},
-	{"x", 18, "m", "crack location for the depth study", min = 0},
+	{"x", 18.0, "m", "crack location for the depth study", min = 0},
 	{"fast", false, "", "coarser grids"},
 }
 

@@ -7,7 +7,7 @@
 -- sets crack.*, crack2.*, ... Writes progressive_damage.csv and .png.
 local P = vbix.params{
 	description = "Progressive damage: one crack deepening, then three cracks; frequencies, TMD tuning, response",
-	{"speed", 80, "km/h", "vehicle speed", min = 10, max = 200},
+	{"speed", 80.0, "km/h", "vehicle speed", min = 10, max = 200},
 	{"fast", false, "", "no effect: six stages are quick"},
 }
 

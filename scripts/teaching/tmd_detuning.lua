@@ -7,7 +7,7 @@
 -- Writes tmd_detuning.csv and tmd_detuning.png.
 local P = vbix.params{
 	description = "TMD detuning as a crack grows, and how much re-tuning to the cracked beam recovers",
-	{"x", 18, "m", "crack location", min = 0},
+	{"x", 18.0, "m", "crack location", min = 0},
 	{"response", "bridge_acc", "", "peak used for the control", choices = {"bridge_disp", "bridge_vel",
 		"bridge_acc", "body_disp", "body_vel", "body_acc", "wheel_acc"}},
 	{"fast", false, "", "fewer crack depths and speeds"},
