@@ -231,7 +231,9 @@ press "cdr = 0.2  (x runs" Enter
 keys j j
 wait_for "> fast"
 press "fast = true" +
-press "running teaching/crack_frequencies.lua with cdr=0.2 fast=true" x
+# the "running ... with cdr=0.2 fast=true" status can be gone before a poll
+# sees it (the scenario takes milliseconds): wait for the rerun's output
+keys x
 wait_for "finished in" 20
 wait_for "3. the same crack (CDR 0.20 at 18 m)"
 wait_gone "CDR 0.30"
