@@ -20,6 +20,16 @@ if(VBIX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# link-time optimisation outside Debug: the solver's step calls into the
+# shape table and the kinematics in other files (bench/bench.c: ~5 %)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT VBIX_IPO OUTPUT VBIX_IPO_WHY LANGUAGES C)
+  if(VBIX_IPO)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 set(CURSES_NEED_NCURSES TRUE)
