@@ -302,6 +302,36 @@ static void initial_state(sys *S)
 	}
 }
 
+/* y = E^-1 x for the lumped DOFs, with the loop length fixed for the usual
+ * sizes (a quarter car with up to two TMDs). */
+static inline __attribute__((always_inline)) void einv_n(const sys *S, const double *x, double *y, const int ns)
+{
+	for (int i = 0; i < ns; i++) {
+		double s = 0.0;
+		for (int j = 0; j < ns; j++)
+			s += S->Einv[i][j] * x[j];
+		y[i] = s;
+	}
+}
+
+static inline __attribute__((always_inline)) void apply_einv(const sys *S, const double *x, double *y)
+{
+	switch (S->ns) {
+	case 2:
+		einv_n(S, x, y, 2);
+		break;
+	case 3:
+		einv_n(S, x, y, 3);
+		break;
+	case 4:
+		einv_n(S, x, y, 4);
+		break;
+	default:
+		einv_n(S, x, y, S->ns);
+		break;
+	}
+}
+
 /* The bridge response at x_obs and the beam under each TMD (n: padded count). */
 static inline __attribute__((always_inline)) void observe(sys *S, const int n)
 {
@@ -351,12 +381,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	}
 	/* condense the lumped DOFs: Rq~ = Rq + sum_e (beam_f + k^_e (E^-1 Rs)_d) g_e */
 	double EinvRs[MAXS];
-	for (int i = 0; i < ns; i++) {
-		double s = 0.0;
-		for (int j = 0; j < ns; j++)
-			s += S->Einv[i][j] * Rs[j];
-		EinvRs[i] = s;
-	}
+	apply_einv(S, Rs, EinvRs);
 	for (int e = 0; e < nl; e++) {
 		const link *l = &S->lk[e];
 		if (l->dof < 0 && l->on_beam)
@@ -424,12 +449,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	double sn[MAXS];
 	for (int a = 0; a < na; a++)
 		Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
-	for (int i = 0; i < ns; i++) {
-		double s = 0.0;
-		for (int j = 0; j < ns; j++)
-			s += S->Einv[i][j] * Rs[j];
-		sn[i] = s;
-	}
+	apply_einv(S, Rs, sn);
 	/* Newmark updates */
 	const double hdt = 0.5 * S->dt;
 	for (int j = 0; j < n; j++) {
