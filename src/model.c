@@ -79,17 +79,6 @@ static int design_tmds(vbix_model *m, vbix_error *err)
 	return VBIX_OK;
 }
 
-static void resolve_auto(vbix_params *p)
-{
-	if (isnan(p->tmd[0].x))
-		p->tmd[0].x = p->L / 2;
-	for (int i = 1; i < VBIX_MAX_TMDS; i++)
-		if (isnan(p->tmd[i].x))
-			p->tmd[i].x = p->tmd[0].x;
-	if (isnan(p->x_obs))
-		p->x_obs = p->L / 2;
-}
-
 static int choose_dt(vbix_model *m, vbix_error *err)
 {
 	vbix_params *p = &m->p;
@@ -138,7 +127,7 @@ int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
 	if (!m)
 		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
 	m->p = *params;
-	resolve_auto(&m->p);
+	vbix_params_resolve_positions(&m->p);
 	vbix_params *p = &m->p;
 
 	modes_beam beam = {.L = p->L, .EI = p->E * p->I, .m = p->rho * p->A};

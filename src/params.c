@@ -297,6 +297,33 @@ static int in_range(const vbix_param_info *e, double v)
 	return 1;
 }
 
+/* Checks v against e's type and range without storing it. */
+static int check_number(const vbix_param_info *e, double v, vbix_error *err)
+{
+	if (!isfinite(v))
+		return vbix_fail(err, VBIX_EINPUT, "%s: value is not a finite number", e->key);
+	int ok;
+	switch (e->type) {
+	case VBIX_PT_INT:
+		ok = v == floor(v) && in_range(e, v);
+		break;
+	case VBIX_PT_BOOL:
+		ok = v == 0 || v == 1;
+		break;
+	case VBIX_PT_ENUM: {
+		int n = 0;
+		while (e->choices[n])
+			n++;
+		ok = v == floor(v) && v >= 0 && v < n;
+		break;
+	}
+	default: /* REAL, and ENUM_OR_REAL's number (the damping ratio itself) */
+		ok = in_range(e, v);
+		break;
+	}
+	return ok ? VBIX_OK : range_error(e, v, err);
+}
+
 int vbix_param_set_number(vbix_params *p, const char *key, double v, vbix_error *err)
 {
 	const vbix_param_info *e = vbix_param_find(key);
@@ -306,42 +333,22 @@ int vbix_param_set_number(vbix_params *p, const char *key, double v, vbix_error 
 		*real_field(p, e) = NAN;
 		return VBIX_OK;
 	}
-	if (!isfinite(v))
-		return vbix_fail(err, VBIX_EINPUT, "%s: value is not a finite number", key);
+	int rc = check_number(e, v, err);
+	if (rc)
+		return rc;
 	switch (e->type) {
 	case VBIX_PT_REAL:
-		if (!in_range(e, v))
-			return range_error(e, v, err);
 		*real_field(p, e) = v;
-		return VBIX_OK;
-	case VBIX_PT_INT:
-		if (v != floor(v) || !in_range(e, v))
-			return range_error(e, v, err);
-		*int_field(p, e) = (int)v;
-		return VBIX_OK;
-	case VBIX_PT_BOOL:
-		if (v != 0 && v != 1)
-			return range_error(e, v, err);
-		*int_field(p, e) = (int)v;
-		return VBIX_OK;
-	case VBIX_PT_ENUM: {
-		int n = 0;
-		while (e->choices[n])
-			n++;
-		if (v != floor(v) || v < 0 || v >= n)
-			return range_error(e, v, err);
-		*int_field(p, e) = (int)v;
-		return VBIX_OK;
-	}
+		break;
 	case VBIX_PT_ENUM_OR_REAL:
-		/* a number is the damping ratio itself */
-		if (!in_range(e, v))
-			return range_error(e, v, err);
 		p->tmd_damping = VBIX_TMDDAMP_VALUE;
 		p->tmd_zeta_value = v;
-		return VBIX_OK;
+		break;
+	default:
+		*int_field(p, e) = (int)v;
+		break;
 	}
-	return VBIX_EINPUT;
+	return VBIX_OK;
 }
 
 int vbix_param_get(const vbix_params *p, const char *key, double *value, vbix_error *err)
@@ -409,33 +416,39 @@ int vbix_param_set(vbix_params *p, const char *key, const char *text, vbix_error
 	return vbix_param_set_number(p, key, v, err);
 }
 
-static double resolved_tmd_x(const vbix_params *p, int i)
+void vbix_params_resolve_positions(vbix_params *p)
 {
-	double x = p->tmd[i].x;
-	if (isnan(x) && i > 0)
-		x = p->tmd[0].x;
-	return isnan(x) ? p->L / 2 : x;
+	if (isnan(p->tmd[0].x))
+		p->tmd[0].x = p->L / 2;
+	for (int i = 1; i < VBIX_MAX_TMDS; i++)
+		if (isnan(p->tmd[i].x))
+			p->tmd[i].x = p->tmd[0].x;
+	if (isnan(p->x_obs))
+		p->x_obs = p->L / 2;
 }
 
-int vbix_params_validate(const vbix_params *p, vbix_error *err)
+int vbix_params_validate(const vbix_params *given, vbix_error *err)
 {
 	/* each field against its own range first: a struct filled by hand or a
 	 * preset must meet the same rules as --set */
 	for (size_t i = 0; i < NREG; i++) {
 		const vbix_param_info *e = &registry[i];
-		double v = get_number(p, e);
+		double v = get_number(given, e);
+		if (e->type == VBIX_PT_ENUM_OR_REAL) {
+			if (given->tmd_damping != VBIX_TMDDAMP_VALUE)
+				continue;
+			v = given->tmd_zeta_value;
+		}
 		if (isnan(v) && e->auto_desc)
 			continue;
-		if (e->type == VBIX_PT_ENUM_OR_REAL) {
-			if (p->tmd_damping == VBIX_TMDDAMP_VALUE && !in_range(e, p->tmd_zeta_value))
-				return range_error(e, p->tmd_zeta_value, err);
-			continue;
-		}
-		vbix_params copy = *p;
-		int rc = vbix_param_set_number(&copy, e->key, v, err);
+		int rc = check_number(e, v, err);
 		if (rc)
 			return rc;
 	}
+	/* positions as the model will see them */
+	vbix_params resolved = *given;
+	vbix_params_resolve_positions(&resolved);
+	const vbix_params *p = &resolved;
 	for (int k = 0; k < VBIX_MAX_CRACKS; k++) {
 		double d = p->crack[k].depth, x = p->crack[k].x;
 		char key[24];
@@ -456,14 +469,14 @@ int vbix_params_validate(const vbix_params *p, vbix_error *err)
 		}
 	}
 	for (int i = 0; i < p->tmd_count; i++) {
-		double x = resolved_tmd_x(p, i);
+		double x = p->tmd[i].x;
 		if (!(x >= 0 && x <= p->L)) {
 			char key[16];
 			snprintf(key, sizeof key, i ? "tmd%d.x" : "tmd.x", i + 1);
 			return vbix_fail(err, VBIX_EINPUT, "%s = %g m: a TMD must be on the span [0, %g] m", key, x, p->L);
 		}
 	}
-	if (!isnan(p->x_obs) && !(p->x_obs >= 0 && p->x_obs <= p->L))
+	if (!(p->x_obs >= 0 && p->x_obs <= p->L))
 		return vbix_fail(err, VBIX_EINPUT, "sim.x_obs = %g m: the observation point must be on the span [0, %g] m",
 				 p->x_obs, p->L);
 	if (!(p->x0 < p->L))

@@ -124,6 +124,10 @@ void vbix_param_format_default(const vbix_param_info *e, char *buf, size_t size)
 /* Formats the allowed range of e ("(0, 1)", "1..50", "narkis_seed|rizos"). */
 void vbix_param_format_range(const vbix_param_info *e, char *buf, size_t size);
 
+/* Replaces the "auto" positions with their values: tmd.x and sim.x_obs at
+ * midspan, tmd<k>.x at tmd.x. */
+void vbix_params_resolve_positions(vbix_params *p);
+
 /* Cross-parameter checks (a crack strictly inside the span, distinct crack
  * locations, TMD and observation point on the span, a vehicle that reaches
  * the span, dt not too large, ...). */
