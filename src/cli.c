@@ -84,6 +84,29 @@ int cli_parse_case(int argc, char **argv, cli_case *c, char **rest, int *nrest)
 	return VBIX_EXIT_OK;
 }
 
+/* --help, or the case and the remaining arguments (see cli.h). */
+int cli_case_or_help(int argc, char **argv, void (*usage)(FILE *), cli_case *c, char ***rest, int *nrest)
+{
+	*rest = NULL;
+	*nrest = 0;
+	for (int i = 0; i < argc; i++)
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			usage(stdout);
+			return -1;
+		}
+	*rest = calloc((size_t)argc + 1, sizeof **rest);
+	if (!*rest) {
+		fprintf(stderr, "vbix: out of memory\n");
+		return VBIX_EXIT_NUMERIC;
+	}
+	int rc = cli_parse_case(argc, argv, c, *rest, nrest);
+	if (rc) {
+		free(*rest);
+		*rest = NULL;
+	}
+	return rc;
+}
+
 static int unknown_option(const char *cmd, const char *opt)
 {
 	fprintf(stderr, "vbix %s: unknown option '%s' (see vbix --help)\n", cmd, opt);

@@ -42,8 +42,7 @@ int cli_apply_set(vbix_params *p, const char *assignment, vbix_error *err);
 
 /* The start of a command with options of its own: prints usage(stdout) and
  * returns -1 for --help/-h; otherwise runs cli_parse_case with a fresh
- * *rest (the caller frees it) and returns its exit code (0 = go on).
- * Defined in cli_plot.c. */
+ * *rest (the caller frees it) and returns its exit code (0 = go on). */
 int cli_case_or_help(int argc, char **argv, void (*usage)(FILE *), cli_case *c, char ***rest, int *nrest);
 
 int cmd_modes(int argc, char **argv);

@@ -337,29 +337,6 @@ static int build_plot(const cli_case *c, const char *what, plot_spec *spec, vbix
 	return rc;
 }
 
-/* --help, or the case and the remaining arguments (see cli.h). */
-int cli_case_or_help(int argc, char **argv, void (*usage)(FILE *), cli_case *c, char ***rest, int *nrest)
-{
-	*rest = NULL;
-	*nrest = 0;
-	for (int i = 0; i < argc; i++)
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			usage(stdout);
-			return -1;
-		}
-	*rest = calloc((size_t)argc + 1, sizeof **rest);
-	if (!*rest) {
-		fprintf(stderr, "vbix: out of memory\n");
-		return VBIX_EXIT_NUMERIC;
-	}
-	int rc = cli_parse_case(argc, argv, c, *rest, nrest);
-	if (rc) {
-		free(*rest);
-		*rest = NULL;
-	}
-	return rc;
-}
-
 /* vbix plot [PRESET] [--set ...] --what QUANTITY --out FILE. */
 int cmd_plot(int argc, char **argv)
 {
