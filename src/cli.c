@@ -84,16 +84,23 @@ int cli_parse_case(int argc, char **argv, cli_case *c, char **rest, int *nrest)
 	return VBIX_EXIT_OK;
 }
 
+int cli_wants_help(int argc, char **argv, void (*usage)(FILE *))
+{
+	for (int i = 0; i < argc; i++)
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			usage(stdout);
+			return 1;
+		}
+	return 0;
+}
+
 /* --help, or the case and the remaining arguments (see cli.h). */
 int cli_case_or_help(int argc, char **argv, void (*usage)(FILE *), cli_case *c, char ***rest, int *nrest)
 {
 	*rest = NULL;
 	*nrest = 0;
-	for (int i = 0; i < argc; i++)
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			usage(stdout);
-			return -1;
-		}
+	if (cli_wants_help(argc, argv, usage))
+		return -1;
 	*rest = calloc((size_t)argc + 1, sizeof **rest);
 	if (!*rest) {
 		fprintf(stderr, "vbix: out of memory\n");
@@ -156,6 +163,8 @@ static int modes_or_tune(const char *cmd, int argc, char **argv, int tune)
 	cli_case c;
 	char *rest[argc + 1];
 	int nrest, json = 0;
+	if (cli_wants_help(argc, argv, cli_usage))
+		return VBIX_EXIT_OK;
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;
@@ -222,6 +231,8 @@ int cmd_run(int argc, char **argv)
 	char *rest[argc + 1];
 	int nrest, json = 0, tsv = 0;
 	const char *csv = NULL;
+	if (cli_wants_help(argc, argv, cli_usage))
+		return VBIX_EXIT_OK;
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;
@@ -297,6 +308,8 @@ int cmd_sweep(int argc, char **argv)
 	const char *csv = NULL;
 	vbix_sweep_axis axes[VBIX_SWEEP_MAX_AXES];
 	vbix_error err;
+	if (cli_wants_help(argc, argv, cli_usage))
+		return VBIX_EXIT_OK;
 	int rc = cli_parse_case(argc, argv, &c, rest, &nrest);
 	if (rc)
 		return rc;
@@ -389,6 +402,8 @@ int cmd_sweep(int argc, char **argv)
 
 int cmd_params(int argc, char **argv)
 {
+	if (cli_wants_help(argc, argv, cli_usage))
+		return VBIX_EXIT_OK;
 	int markdown = argc > 0 && !strcmp(argv[0], "--markdown");
 	if (argc > (markdown ? 1 : 0))
 		return unknown_option("params", argv[markdown]);

@@ -40,6 +40,9 @@ int cli_parse_case(int argc, char **argv, cli_case *c, char **rest, int *nrest);
  * the allowed range, and suggest the nearest key for an unknown one. */
 int cli_apply_set(vbix_params *p, const char *assignment, vbix_error *err);
 
+/* Prints usage(stdout) and returns 1 if argv holds --help or -h. */
+int cli_wants_help(int argc, char **argv, void (*usage)(FILE *));
+
 /* The start of a command with options of its own: prints usage(stdout) and
  * returns -1 for --help/-h; otherwise runs cli_parse_case with a fresh
  * *rest (the caller frees it) and returns its exit code (0 = go on). */

@@ -37,5 +37,8 @@ ok "sweep csv header" grep -q '^vehicle.v0 (m/s),no_tmd_bridge_disp (m)' "$tmp/s
 ok "sweep csv km/h converted" grep -q '^22.2222' "$tmp/s.csv"
 "$VBIX" params >"$tmp/params"
 ok "params lists every key" grep -q '^sim.convective' "$tmp/params"
+for cmd in modes tune run sweep params; do
+	ok "vbix $cmd --help" bash -c "'$VBIX' $cmd --help | grep -q 'exit codes'"
+done
 ok "--help lists exit codes" bash -c "'$VBIX' --help | grep -q 'exit codes'"
 summary
