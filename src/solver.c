@@ -256,17 +256,16 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, vbix_error *err)
 	return VBIX_OK;
 }
 
-/* Places the axles at time t: modal vectors where they touch the beam,
- * zero on the rigid road. Returns 1 if any axle is on the beam. */
-static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
+/* Places the vehicle and its axles at time t: modal vectors where they
+ * touch the beam, zero on the rigid road. */
+static void place_axles(sys *S, double t)
 {
 	const vbix_model *m = S->m;
 	const vbix_params *p = &m->p;
 	double x, v;
 	vehicle_motion(p->x0, p->v0, p->acc, &m->kin, t, &x, &v);
-	*x_ref = S->x_ref = x;
-	*v_ref = S->v_ref = v;
-	int any = 0;
+	S->x_ref = x;
+	S->v_ref = v;
 	for (int e = 0; e < S->nl; e++) {
 		link *l = &S->lk[e];
 		if (l->axle < 0)
@@ -280,20 +279,17 @@ static int place_axles(sys *S, double t, double *x_ref, double *v_ref)
 		if (l->on_beam) {
 			/* Phi' only feeds the convective term (h stays zero without it) */
 			modes_sample(m->md, xa, l->g, p->convective ? l->h : NULL);
-			any = 1;
 		} else if (was_on) {
 			memset(l->g, 0, sizeof(double) * S->n);
 			memset(l->h, 0, sizeof(double) * S->n);
 		}
 	}
-	return any;
 }
 
 /* Initial accelerations from equilibrium at t = 0 (everything at rest). */
 static void initial_state(sys *S)
 {
-	double x, v;
-	place_axles(S, 0.0, &x, &v);
+	place_axles(S, 0.0);
 	for (int e = 0; e < S->nl; e++) {
 		const link *l = &S->lk[e];
 		if (l->axle >= 0 && l->on_beam)
@@ -346,8 +342,7 @@ static inline __attribute__((always_inline)) void observe(sys *S, const int n)
 static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n)
 {
 	const int ns = S->ns, nl = S->nl;
-	double x, v;
-	place_axles(S, t, &x, &v);
+	place_axles(S, t);
 
 	double pq[NP], ps[MAXS], Rq[NP], Rs[MAXS];
 	for (int j = 0; j < n; j++) {
