@@ -44,6 +44,14 @@ int vbix_run(const vbix_model *m, vbix_run_result *res, vbix_history *hist_no, v
 int vbix_run_intact(const vbix_model *m, vbix_run_result *res, vbix_error *err)
 {
 	vbix_params p = *vbix_model_params(m);
+	int cracked = 0;
+	for (int k = 0; k < VBIX_MAX_CRACKS; k++)
+		cracked |= p.crack[k].depth > 0;
+	if (!cracked) { /* the intact case is the one vbix_run just computed */
+		res->intact = res->no_tmd.overall;
+		res->has_intact = 1;
+		return VBIX_OK;
+	}
 	for (int k = 0; k < VBIX_MAX_CRACKS; k++)
 		p.crack[k].depth = 0.0;
 	p.dt = NAN; /* the intact beam's own step */

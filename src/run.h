@@ -80,7 +80,8 @@ int vbix_run(const vbix_model *m, vbix_run_result *res, vbix_history *hist_no, v
 	     vbix_error *err);
 
 /* Fills res->intact with the overall peaks of the same case on the intact
- * beam without TMD (every crack depth set to 0). */
+ * beam without TMD (every crack depth set to 0); res comes from vbix_run,
+ * whose no-TMD case already is that when the beam has no crack. */
 int vbix_run_intact(const vbix_model *m, vbix_run_result *res, vbix_error *err);
 
 #endif
