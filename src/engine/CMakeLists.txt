@@ -14,6 +14,7 @@ add_library(vbix_engine STATIC
   solver.c
   solver_start.c
   dense.c
+  propagator.c
   loads.c
   solver_out.c
   history.c

@@ -135,6 +135,31 @@ static void choose_dt_free(vbix_model *m)
 		m->dt_free = m->kin.t_free / n_free;
 }
 
+/* Exact stepping (docs/physics.md §7.6): the step follows what varies, not
+ * the highest mode. LOAD_STEPS per period of the fastest load: the
+ * vehicle's highest frequency, a TMD's, the road's n_max v, and the mode
+ * shapes under a moving wheel (mode n passes at n v / 2L); SAMPLE_STEPS
+ * per period of mode SAMPLE_MODE, so that the sampled peaks of the bridge's
+ * response, whose modes fall off as 1/j under a moving load, are within
+ * 0.1 % (tests/test_solver.c halves it); MIN_STEPS_PASSAGE in the passage. */
+#define LOAD_STEPS 32.0
+#define SAMPLE_STEPS 32.0
+#define SAMPLE_MODE 5
+
+static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
+{
+	const vbix_params *p = &m->p;
+	const double v_max = fmax(fabs(p->v0), fabs(p->v0 + p->acc * m->kin.t_end));
+	double f_load = fmax(f_vehicle, m->n * v_max / (2 * p->L));
+	for (int i = 0; i < m->ntmd; i++)
+		f_load = fmax(f_load, m->tmd[i].f_hz);
+	if (m->road)
+		f_load = fmax(f_load, p->road_n_max * v_max);
+	const double f_sample = m->mode[(m->n < SAMPLE_MODE ? m->n : SAMPLE_MODE) - 1].f_hz;
+	double dt = fmin(1.0 / (LOAD_STEPS * f_load), 1.0 / (SAMPLE_STEPS * f_sample));
+	return fmin(dt, passage / MIN_STEPS_PASSAGE);
+}
+
 static int choose_dt(vbix_model *m, vbix_error *err)
 {
 	vbix_params *p = &m->p;
@@ -152,9 +177,13 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 		f_max = fmax(f_max, p->road_n_max * v_max);
 	}
 	double passage = m->kin.t_end - m->kin.t_entry;
+	const int exact = p->integrator == VBIX_INTEGRATOR_EXACT;
+	const double dt_auto = exact ? exact_dt(m, f_hi, passage)
+				     : fmin(1.0 / (STEPS_PER_PERIOD * f_max), passage / MIN_STEPS_PASSAGE);
 	if (isnan(p->dt)) {
-		m->dt = fmin(1.0 / (STEPS_PER_PERIOD * f_max), passage / MIN_STEPS_PASSAGE);
-		m->dt = fmin(m->dt, fmax(drift_dt(m, m->kin.t_end, PASSAGE_DRIFT), m->kin.t_total / MAX_STEPS));
+		m->dt = dt_auto;
+		if (!exact)
+			m->dt = fmin(m->dt, fmax(drift_dt(m, m->kin.t_end, PASSAGE_DRIFT), m->kin.t_total / MAX_STEPS));
 	} else {
 		m->dt = p->dt;
 		/* fewer than 10 steps per period of the first mode, the vehicle or a
@@ -165,11 +194,16 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 					 "per "
 					 "period of the %.3g Hz dominant frequency), or auto",
 					 m->dt, 0.1 / f_dom, f_dom);
-		if (m->dt > 1.0 / (STEPS_PER_PERIOD * f_max))
+		if (exact && m->dt > 2 * dt_auto)
+			snprintf(m->warning, sizeof m->warning,
+				 "sim.dt = %g s under-resolves the load or the response sampled at sim.x_obs; "
+				 "auto would use %.3g s",
+				 m->dt, dt_auto);
+		if (!exact && m->dt > 1.0 / (STEPS_PER_PERIOD * f_max))
 			snprintf(m->warning, sizeof m->warning,
 				 "sim.dt = %g s under-resolves the highest frequency kept (%.4g Hz); auto would "
 				 "use %.3g s",
-				 m->dt, f_max, fmin(1.0 / (STEPS_PER_PERIOD * f_max), passage / MIN_STEPS_PASSAGE));
+				 m->dt, f_max, dt_auto);
 	}
 	/* a whole number of steps in the passage, so its peaks end at the exit */
 	const int given = !isnan(p->dt);
@@ -187,7 +221,7 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 				 f_max, m->dt, steps, m->kin.t_total, MAX_STEPS);
 	}
 	p->dt = m->dt;
-	if (!given)
+	if (!given && !exact)
 		choose_dt_free(m);
 	else
 		m->dt_free = m->dt; /* the user's step throughout */

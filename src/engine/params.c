@@ -12,6 +12,7 @@
 static const char *const vehicle_models[] = {"quarter_car", "force", "half_car", "truck2", "truck5", NULL};
 static const char *const tune_to_names[] = {"intact", "damaged", NULL};
 static const char *const start_names[] = {"static", "rest", NULL};
+static const char *const integrator_names[] = {"exact", "newmark", NULL};
 static const char *const road_class_names[] = {"none", "A", "B", "C", "D", "E", "F", "G", "H", NULL};
 
 #define OFF(field) offsetof(vbix_params, field)
@@ -233,6 +234,9 @@ static const vbix_param_info registry[] = {
 	{"sim.start", "", VBIX_PT_ENUM, VBIX_START_STATIC, 0, 0, 0, 0, start_names, NULL,
 	 "a vehicle starting on the span: from static equilibrium, or on the undeflected beam (rest)", OFF(start),
 	 "sim", 0},
+	{"sim.integrator", "", VBIX_PT_ENUM, VBIX_INTEGRATOR_EXACT, 0, 0, 0, 0, integrator_names, NULL,
+	 "beam modes stepped exactly under a load linear over the step, or Newmark's average acceleration",
+	 OFF(integrator), "sim", 0},
 	{"sim.envelope", "", VBIX_PT_INT, 41, 2, VBIX_MAX_ENVELOPE, 0, 0, NULL, NULL,
 	 "points of the moment and shear envelope along the span (ends included)", OFF(envelope), "sim", 0},
 };

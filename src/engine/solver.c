@@ -1,6 +1,7 @@
 #include "solver.h"
 
 #include "dense.h"
+#include "propagator.h"
 #include "solver_out.h"
 #include "solver_sys.h"
 
@@ -89,7 +90,19 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_erro
 		S->Dinv[j] = 1.0 / (S->Kq[j] + S->a1 * S->Cq[j] + S->a0 * S->Mq[j]);
 		S->ra[j] = S->a0 * S->Mq[j] + S->a1 * S->Cq[j];
 		S->rb[j] = S->a2 * S->Mq[j] + S->Cq[j];
+		S->alpha[j] = S->a1;
+		S->iMq[j] = 1.0 / S->Mq[j];
 	}
+	S->exact = m->p.integrator == VBIX_INTEGRATOR_EXACT;
+	if (S->exact)
+		for (int j = 0; j < S->n; j++) {
+			propagator pr;
+			propagator_make(m->mode[j].omega, m->p.zeta, S->Mq[j], dt, &pr);
+			S->pa11[j] = pr.a11, S->pa12[j] = pr.a12, S->pb0[j] = pr.b0;
+			S->pa21[j] = pr.a21, S->pa22[j] = pr.a22, S->pc0[j] = pr.c0;
+			S->Dinv[j] = pr.b1;
+			S->alpha[j] = pr.c1 / pr.b1;
+		}
 	modes_sample(m->md, m->p.x_obs, S->phi_obs, NULL);
 
 	const vehicle_desc *v = &m->veh;
@@ -160,7 +173,7 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_erro
 		if (e < S->nax)
 			continue;
 		for (int j = 0; j < S->n; j++) {
-			S->y[e][j] = S->khat[e] * l->g[j];
+			S->y[e][j] = (l->k + S->alpha[j] * l->c) * l->g[j];
 			S->DG[e][j] = S->Dinv[j] * l->g[j];
 		}
 	}
@@ -263,16 +276,25 @@ static void vehicle_inertia(const sys *S, double *Rs)
  * inlined into step() for each padded mode count, the compiler sees fixed
  * loop bounds and keeps the state in registers. Its phases are marked
  * below. */
-static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n)
+static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n, const int exact)
 {
 	const int ns = S->ns, nl = S->nl;
 	solver_place_axles(S, t);
 
-	double pq[NP], ps[MAXS], Rq[NP], Rs[MAXS];
-	for (int j = 0; j < n; j++) {
-		pq[j] = S->a1 * S->q[j] + S->qd[j];
-		Rq[j] = S->ra[j] * S->q[j] + S->rb[j] * S->qd[j] + S->Mq[j] * S->qa[j];
-	}
+	/* the beam: Newmark, D q1 = Rq with q1' = a1 q1 - pq; exact, q1 = p + b1 F1
+	 * (Rq holds the modal force F1 known so far) with q1' = alpha q1 - pq */
+	double pq[NP], pp[NP], ps[MAXS], Rq[NP], Rs[MAXS];
+	if (exact)
+		for (int j = 0; j < n; j++) {
+			pp[j] = S->pa11[j] * S->q[j] + S->pa12[j] * S->qd[j] + S->pb0[j] * S->F[j];
+			pq[j] = S->alpha[j] * pp[j] - S->pa21[j] * S->q[j] - S->pa22[j] * S->qd[j] - S->pc0[j] * S->F[j];
+			Rq[j] = 0.0;
+		}
+	else
+		for (int j = 0; j < n; j++) {
+			pq[j] = S->a1 * S->q[j] + S->qd[j];
+			Rq[j] = S->ra[j] * S->q[j] + S->rb[j] * S->qd[j] + S->Mq[j] * S->qa[j];
+		}
 	for (int i = 0; i < ns; i++) {
 		ps[i] = S->a1 * S->s[i] + S->sd[i];
 		Rs[i] = S->Ms[i] * (S->a0 * S->s[i] + S->a2 * S->sd[i] + S->sa[i]);
@@ -325,7 +347,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		int e = act[a];
 		const link *l = &S->lk[e];
 		for (int j = 0; j < n; j++) {
-			S->y[e][j] = S->khat[e] * l->g[j] + l->c * l->v * l->h[j];
+			S->y[e][j] = (l->k + S->alpha[j] * l->c) * l->g[j] + l->c * l->v * l->h[j];
 			S->DG[e][j] = S->Dinv[j] * l->g[j];
 		}
 	}
@@ -348,8 +370,12 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 
 	/* Woodbury: (D + G W) q = Rq~ with W = Z Y^T over the active links */
 	double cap[MAXL][MAXL], rhs[MAXL], u[NP];
-	for (int j = 0; j < n; j++)
-		u[j] = S->Dinv[j] * Rq[j];
+	if (exact)
+		for (int j = 0; j < n; j++)
+			u[j] = pp[j] + S->Dinv[j] * Rq[j];
+	else
+		for (int j = 0; j < n; j++)
+			u[j] = S->Dinv[j] * Rq[j];
 	for (int a = 0; a < na; a++) {
 		int e = act[a];
 		for (int b = 0; b < na; b++) {
@@ -373,13 +399,29 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	for (int a = 0; a < na; a++)
 		Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
 	apply_einv(S, Rs, sn);
-	/* Newmark updates */
 	const double hdt = 0.5 * S->dt;
-	for (int j = 0; j < n; j++) {
-		double an = S->a0 * (qn[j] - S->q[j]) - S->a2 * S->qd[j] - S->qa[j];
-		S->qd[j] += hdt * (S->qa[j] + an);
-		S->qa[j] = an;
-		S->q[j] = qn[j];
+	if (exact) {
+		/* F1 = the known force less the links' stiffness part G W q1 */
+		for (int a = 0; a < na; a++) {
+			const double *g = S->lk[act[a]].g;
+			for (int j = 0; j < n; j++)
+				Rq[j] -= g[j] * rhs[a];
+		}
+		for (int j = 0; j < n; j++) {
+			double vn = S->alpha[j] * qn[j] - pq[j];
+			S->F[j] = Rq[j];
+			S->qa[j] = (Rq[j] - S->Cq[j] * vn - S->Kq[j] * qn[j]) * S->iMq[j];
+			S->qd[j] = vn;
+			S->q[j] = qn[j];
+		}
+	} else {
+		/* Newmark updates */
+		for (int j = 0; j < n; j++) {
+			double an = S->a0 * (qn[j] - S->q[j]) - S->a2 * S->qd[j] - S->qa[j];
+			S->qd[j] += hdt * (S->qa[j] + an);
+			S->qa[j] = an;
+			S->q[j] = qn[j];
+		}
 	}
 	for (int i = 0; i < ns; i++) {
 		double an = S->a0 * (sn[i] - S->s[i]) - S->a2 * S->sd[i] - S->sa[i];
@@ -393,22 +435,45 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 
 /* The step with the padded mode count known at compile time for the usual
  * sizes: loops of fixed length unroll and vectorise without tails. */
-static int step(sys *S, double t)
+static int step_exact(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
-		return step_body(S, t, 4);
+		return step_body(S, t, 4, 1);
 	case 8:
-		return step_body(S, t, 8);
+		return step_body(S, t, 8, 1);
 	case 12:
-		return step_body(S, t, 12);
+		return step_body(S, t, 12, 1);
 	case 16:
-		return step_body(S, t, 16);
+		return step_body(S, t, 16, 1);
 	case 20:
-		return step_body(S, t, 20);
+		return step_body(S, t, 20, 1);
 	default:
-		return step_body(S, t, S->np);
+		return step_body(S, t, S->np, 1);
 	}
+}
+
+static int step_newmark(sys *S, double t)
+{
+	switch (S->np) {
+	case 4:
+		return step_body(S, t, 4, 0);
+	case 8:
+		return step_body(S, t, 8, 0);
+	case 12:
+		return step_body(S, t, 12, 0);
+	case 16:
+		return step_body(S, t, 16, 0);
+	case 20:
+		return step_body(S, t, 20, 0);
+	default:
+		return step_body(S, t, S->np, 0);
+	}
+}
+
+static int step(sys *S, double t)
+{
+	return S->exact ? step_exact(S, t) : step_newmark(S, t);
 }
 
 /* ---- outputs ---- */
@@ -523,6 +588,14 @@ static void axle_minima(const vbix_model *m, const double *amin, vbix_case_resul
 		res->liftoff_axle = 1;
 }
 
+/* The modal force of the state, from the equations of motion (N): what
+ * the exact step takes as the load at the start of the next step. */
+static void modal_force(sys *S)
+{
+	for (int j = 0; j < S->n; j++)
+		S->F[j] = S->Mq[j] * S->qa[j] + S->Cq[j] * S->qd[j] + S->Kq[j] * S->q[j];
+}
+
 /* Carries the state over to the step matrices of a new step dt (s). */
 static int restep(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_error *err)
 {
@@ -536,6 +609,7 @@ static int restep(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_err
 			memcpy(S->qa, old->qa, sizeof S->qa);
 		memcpy(S->s, old->s, sizeof S->s), memcpy(S->sd, old->sd, sizeof S->sd),
 			memcpy(S->sa, old->sa, sizeof S->sa);
+		memcpy(S->F, old->F, sizeof S->F);
 		/* the axles' contact state: place_axles updates it from here on */
 		for (int e = 0; e < S->nax; e++) {
 			S->lk[e].on_beam = old->lk[e].on_beam;
@@ -573,6 +647,7 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 	if (!rc)
 		rc = solver_initial_state(S, err);
 	if (!rc) {
+		modal_force(S);
 		observe(S, S->np);
 		rc = record(S, o, 0.0, 0, 1, amin, err);
 		for (long k = 1; k <= n_total && !rc; k++) {
@@ -585,7 +660,7 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 				rc = vbix_fail(err, VBIX_ENUMERIC, "solver: singular system at t = %g s (step %ld)",
 					       t, k);
 			else
-				rc = record(S, o, t, k, k <= n_pass, amin, err);
+				rc = record(S, o, t, k, k < n_pass ? 1 : k > n_pass ? 0 : n_total > n_pass ? 2 : 1, amin, err);
 		}
 	}
 	if (!rc)

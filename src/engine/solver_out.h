@@ -51,6 +51,12 @@ typedef struct {
 	double peak_t[2][VBIX_NPEAK]; /* when each passage / free-phase peak occurred */
 	double row[OUT_MAXCOLS];      /* the row being streamed */
 	int with_loads;               /* moment and shear from the loads (out_open had a model) */
+	/* the two samples before this one, |value| of each peak quantity, for
+	 * the parabola through a local maximum (out_refine) */
+	double back[2][VBIX_NPEAK];
+	double back_t;  /* s, time of the last sample */
+	int back_phase; /* its in_passage */
+	long nback;     /* samples seen */
 	vbix_envelope *env;           /* the envelope being filled, or NULL */
 	loads ld;                     /* kept last: out_open clears only what is before it */
 } out_state;
@@ -83,10 +89,46 @@ int out_nonfinite(const out_sample *s, long k, vbix_error *err);
 /* Keeps or streams the history row of s. */
 int out_history_row(out_state *o, const out_sample *s, vbix_error *err);
 
+/* Between samples the peak of a smooth quantity is higher than the samples
+ * around it: when the last sample is a local maximum of |value| within 1 %
+ * of its phase's peak, the vertex of the parabola through it and its two
+ * neighbours (equal steps) updates that peak. Not the moment and shear,
+ * whose peaks are kinks and jumps under a moving load. */
+static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
+{
+	vbix_case_result *res = o->res;
+	if (o->nback >= 2) {
+		const int ph = o->back_phase;
+		for (int i = 0; i < VBIX_NPEAK; i++) {
+			if (i == VBIX_MOMENT || i == VBIX_SHEAR)
+				continue;
+			const double a = o->back[0][i], b = o->back[1][i], c = fabs(s->val[i]);
+			const double pk = ph ? res->passage.v[i] : res->free.v[i];
+			if (!(b >= 0.99 * pk && b >= a && b >= c && 2 * b - a - c > 0))
+				continue;
+			const double den = 2 * b - a - c;
+			const double top = b + (a - c) * (a - c) / (8 * den);
+			const double when = o->back_t + 0.5 * (a - c) / den * (s->t - o->back_t);
+			if (ph && top > res->passage.v[i])
+				res->passage.v[i] = top, o->peak_t[0][i] = when;
+			if (ph != 1 && top > res->free.v[i])
+				res->free.v[i] = top, o->peak_t[1][i] = when;
+		}
+	}
+	for (int i = 0; i < VBIX_NPEAK; i++) {
+		o->back[0][i] = o->back[1][i];
+		o->back[1][i] = fabs(s->val[i]);
+	}
+	o->back_t = s->t;
+	o->back_phase = in_passage;
+	o->nback++;
+}
+
 /* Takes the sample of step k (0 = the initial state): fills its moment and
  * shear (out_loads); a quantity that is not finite fails with VBIX_ENUMERIC
  * naming it, t and k; otherwise updates the peaks of the passage
- * (in_passage) or the free phase, the minimum contact force, the strokes,
+ * (in_passage 1) or the free phase (0), or both (2: the passage's last
+ * sample is where the free vibration starts), the minimum contact force, the strokes,
  * and keeps or streams the row. Inline: it runs once per step and the
  * solver's sample is mostly registers. */
 static inline int out_record(out_state *o, out_sample *s, long k, int in_passage, vbix_error *err)
@@ -98,6 +140,7 @@ static inline int out_record(out_state *o, out_sample *s, long k, int in_passage
 	 * fails every comparison, +inf is above any maximum and DBL_MAX), where
 	 * it ends the run. */
 	vbix_case_result *res = o->res;
+	out_refine(o, s, in_passage);
 	/* the overall peaks are the larger phase peaks (out_close) */
 	vbix_peaks *pk = in_passage ? &res->passage : &res->free;
 	double *when = o->peak_t[!in_passage];
@@ -110,6 +153,12 @@ static inline int out_record(out_state *o, out_sample *s, long k, int in_passage
 			when[i] = s->t;
 		}
 	}
+	if (in_passage == 2)
+		for (int i = 0; i < VBIX_NPEAK; i++)
+			if (fabs(s->val[i]) > res->free.v[i]) {
+				res->free.v[i] = fabs(s->val[i]);
+				o->peak_t[1][i] = s->t;
+			}
 	if (!(s->fc >= res->min_contact_force && s->fc <= DBL_MAX)) {
 		if (!isfinite(s->fc))
 			return out_nonfinite(s, k, err);

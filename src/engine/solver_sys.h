@@ -34,6 +34,12 @@ typedef struct {
 	double Mq[NP], Cq[NP], Kq[NP], Dinv[NP];
 	/* Newmark right-hand side M (a0 q + a2 q' + q'') + C (a1 q + q') = ra q + rb q' + Mq q'' */
 	double ra[NP], rb[NP];
+	/* exact stepping (docs/physics.md §7.6): each mode's propagator over dt,
+	 * Dinv = b1 and alpha = c1 / b1, so that q1' = alpha q1 + beta; F the
+	 * modal force at the current step, N. Newmark: alpha = a1. */
+	int exact;
+	double pa11[NP], pa12[NP], pb0[NP], pa21[NP], pa22[NP], pc0[NP], alpha[NP], iMq[NP];
+	double F[NP];
 	double phi_obs[NP];
 	/* lumped: Ms the diagonal of the mass matrix, Mv the vehicle's full one
 	 * when it has off-diagonal terms (mdiag = 0: the semi-trailer) */
@@ -43,7 +49,8 @@ typedef struct {
 	link lk[MAXL];
 	double Z[MAXL][MAXL];
 	double gbuf[MAXL][NP], hbuf[MAXL][NP];
-	/* per link: k^ = k + a1 c, y = k^ g + c v h, W = Z Y^T row, DG = D^-1 g;
+	/* per link: k^ = k + a1 c, y_j = (k + alpha_j c) g_j + c v h_j,
+	 * W = Z Y^T row, DG = D^-1 g;
 	 * constant for TMD links (computed once), per step for axles */
 	int nax; /* links 0..nax-1 are axles, nax..nl-1 TMDs */
 	double khat[MAXL];

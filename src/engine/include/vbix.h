@@ -87,6 +87,11 @@ enum vbix_tune_to { VBIX_TUNE_TO_INTACT, VBIX_TUNE_TO_DAMAGED };
  * beam with the load applied at once (a step load). x0 <= 0: always at rest. */
 enum vbix_start { VBIX_START_STATIC, VBIX_START_REST };
 
+/* sim.integrator: each beam mode stepped by its exact propagator under a
+ * load linear over the step (the default), or Newmark's average
+ * acceleration throughout (for comparison). */
+enum vbix_integrator { VBIX_INTEGRATOR_EXACT, VBIX_INTEGRATOR_NEWMARK };
+
 /* One case, in SI units. A NaN in a field flagged "auto" in the registry
  * means "resolve automatically" (midspan, passage length, step from the
  * highest frequency); vbix_model_new resolves it. */
@@ -130,7 +135,8 @@ typedef struct {
 	int modes;
 	double dt, t_free, x_obs;
 	int convective;
-	int start;    /* enum vbix_start */
+	int start;      /* enum vbix_start */
+	int integrator; /* enum vbix_integrator */
 	int envelope; /* points of the moment and shear envelope along the span (sim.envelope) */
 } vbix_params;
 
