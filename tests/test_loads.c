@@ -165,7 +165,7 @@ static void test_quasi_static(void)
 		double x = at(&r, i, r.cx);
 		if (x > L)
 			break;
-		if (x <= xo)
+		if (x < xo) /* a force on the section counts as right of it */
 			cross = i;
 		if (at(&r, i, r.ct) < 10.0)
 			continue;
@@ -276,8 +276,13 @@ static void test_crack_moment(void)
 		double mx = -INFINITY;
 		for (size_t i = 0; i < r.h.nrows; i++)
 			mx = fmax(mx, at(&r, i, r.cm));
-		CHECK_CLOSE(cm[k], mx, 1e-12, 0, "crack %d moment = largest moment observed at x = %g m", k + 1,
-			    p.crack[k].x);
+		/* the samples miss the kink where the axle stands on the crack; the
+		 * solver evaluates it there, so the crack's moment is at or just
+		 * above the sampled peak */
+		CHECK(cm[k] >= mx * (1 - 1e-12) && cm[k] <= mx * (1 + 1e-3),
+		      "crack %d moment %.10g = largest moment observed at x = %g m (%.10g), or its kink up to 0.1 %% "
+		      "above",
+		      k + 1, cm[k], p.crack[k].x, mx);
 		run_free(&r);
 	}
 }

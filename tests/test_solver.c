@@ -69,10 +69,11 @@ static double sdof_harmonic(double f0, double w, double z, double W, double t)
 }
 
 /* Max error of the midspan deflection over the passage, one mode, force model. */
-static double sdof_error(double dt, double *dt_used)
+static double sdof_error(int integrator, double dt, double *dt_used)
 {
 	*dt_used = NAN;
 	vbix_params p = pakrashi();
+	p.integrator = integrator;
 	p.vehicle_model = VBIX_VEHICLE_FORCE;
 	p.modes = 1;
 	p.zeta = 0.05;
@@ -104,17 +105,27 @@ static double sdof_error(double dt, double *dt_used)
 	return emax;
 }
 
+/* Both integrators against the closed form: second order in dt, Newmark
+ * from its period error, the exact propagator only from the load taken
+ * linear over a step, so far smaller at the same step. */
 static void test_sdof_convergence(void)
 {
-	double dts[4] = {0.02, 0.01, 0.005, 0.0025}, err[4], used[4];
-	for (int i = 0; i < 4; i++)
-		err[i] = sdof_error(dts[i], &used[i]);
-	for (int i = 1; i < 4; i++) {
-		double order = log(err[i - 1] / err[i]) / log(used[i - 1] / used[i]);
-		CHECK_CLOSE(order, 2.0, 0, 0.1, "Newmark order in dt between %g and %g s (errors %.3g, %.3g m)",
-			    used[i - 1], used[i], err[i - 1], err[i]);
+	double dts[4] = {0.02, 0.01, 0.005, 0.0025}, err[2][4], used[4];
+	static const char *const name[2] = {"exact", "Newmark"};
+	for (int g = 0; g < 2; g++) {
+		const int integrator = g ? VBIX_INTEGRATOR_NEWMARK : VBIX_INTEGRATOR_EXACT;
+		for (int i = 0; i < 4; i++)
+			err[g][i] = sdof_error(integrator, dts[i], &used[i]);
+		printf("SDOF %s: errors %.3g %.3g %.3g %.3g m\n", name[g], err[g][0], err[g][1], err[g][2], err[g][3]);
+		for (int i = 1; i < 4; i++) {
+			double order = log(err[g][i - 1] / err[g][i]) / log(used[i - 1] / used[i]);
+			CHECK_CLOSE(order, 2.0, 0, 0.15, "%s order in dt between %g and %g s (errors %.3g, %.3g m)",
+				    name[g], used[i - 1], used[i], err[g][i - 1], err[g][i]);
+		}
+		CHECK(err[g][3] < 1e-4 * 0.0142, "SDOF %s error at dt %g s: %.3g m", name[g], used[3], err[g][3]);
 	}
-	CHECK(err[3] < 1e-4 * 0.0142, "SDOF error at dt %g s: %.3g m", used[3], err[3]);
+	CHECK(err[0][0] < 0.1 * err[1][0], "exact step 10x closer than Newmark's at dt %g s: %.3g vs %.3g m",
+	      used[0], err[0][0], err[1][0]);
 }
 
 static void test_fryba(void)

@@ -141,10 +141,13 @@ static void choose_dt_free(vbix_model *m)
  * shapes under a moving wheel (mode n passes at n v / 2L); SAMPLE_STEPS
  * per period of mode SAMPLE_MODE, so that the sampled peaks of the bridge's
  * response, whose modes fall off as 1/j under a moving load, are within
- * 0.1 % (tests/test_solver.c halves it); MIN_STEPS_PASSAGE in the passage. */
+ * 0.1 % (tests/test_solver.c halves it), or of the highest mode that decays
+ * by less than exp(-SAMPLE_DECAY) over the passage; MIN_STEPS_PASSAGE in
+ * the passage. */
 #define LOAD_STEPS 32.0
-#define SAMPLE_STEPS 32.0
+#define SAMPLE_STEPS 20.0
 #define SAMPLE_MODE 5
+#define SAMPLE_DECAY 8.0
 
 static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
 {
@@ -155,7 +158,12 @@ static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
 		f_load = fmax(f_load, m->tmd[i].f_hz);
 	if (m->road)
 		f_load = fmax(f_load, p->road_n_max * v_max);
-	const double f_sample = m->mode[(m->n < SAMPLE_MODE ? m->n : SAMPLE_MODE) - 1].f_hz;
+	/* and any higher mode whose transient outlasts the passage (an undamped
+	 * or lightly damped beam rings in every mode) */
+	int js = m->n < SAMPLE_MODE ? m->n : SAMPLE_MODE;
+	while (js < m->n && p->zeta * m->mode[js].omega * passage < SAMPLE_DECAY)
+		js++;
+	const double f_sample = m->mode[js - 1].f_hz;
 	double dt = fmin(1.0 / (LOAD_STEPS * f_load), 1.0 / (SAMPLE_STEPS * f_sample));
 	return fmin(dt, passage / MIN_STEPS_PASSAGE);
 }

@@ -65,3 +65,133 @@ void propagator_make(double omega, double zeta, double M, double h, propagator *
 	p->c0 = omega * (e[1][2] - e[1][3] / theta) * g;
 	p->c1 = omega * e[1][3] / theta * g;
 }
+
+#define NA (4 * PROPAGATOR_MAX_DOF)
+
+/* c = a b for n x n matrices with rows NA apart. */
+static void matmul(int n, const double a[NA][NA], const double b[NA][NA], double c[NA][NA])
+{
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++)
+			c[i][j] = 0.0;
+		for (int k = 0; k < n; k++) {
+			const double aik = a[i][k];
+			if (aik == 0.0)
+				continue;
+			for (int j = 0; j < n; j++)
+				c[i][j] += aik * b[k][j];
+		}
+	}
+}
+
+/* exp(a) of the n x n matrix a, by scaling, a Taylor series and squaring
+ * (a is overwritten). */
+static void expm(int n, double a[NA][NA], double e[NA][NA])
+{
+	double norm = 0.0;
+	for (int j = 0; j < n; j++) {
+		double col = 0.0;
+		for (int i = 0; i < n; i++)
+			col += fabs(a[i][j]);
+		norm = fmax(norm, col);
+	}
+	int s = 0;
+	while (norm / ldexp(1.0, s) > 0.25)
+		s++;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			a[i][j] = ldexp(a[i][j], -s);
+	static const int terms = 16;
+	double term[NA][NA], next[NA][NA];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			term[i][j] = e[i][j] = i == j;
+	for (int k = 1; k <= terms; k++) {
+		matmul(n, term, a, next);
+		for (int i = 0; i < n; i++)
+			for (int j = 0; j < n; j++) {
+				term[i][j] = next[i][j] / k;
+				e[i][j] += term[i][j];
+			}
+	}
+	for (int r = 0; r < s; r++) {
+		matmul(n, e, e, next);
+		memcpy(e, next, sizeof next);
+	}
+}
+
+/* inv = m^-1 (nb x nb, rows `stride` apart) by Gauss-Jordan; 0 on success. */
+static int invert(int nb, int stride, const double *m, double inv[PROPAGATOR_MAX_DOF][PROPAGATOR_MAX_DOF])
+{
+	double w[PROPAGATOR_MAX_DOF][2 * PROPAGATOR_MAX_DOF];
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < 2 * nb; j++)
+			w[i][j] = j < nb ? m[i * stride + j] : (j - nb == i);
+	for (int c = 0; c < nb; c++) {
+		int p = c;
+		for (int r = c + 1; r < nb; r++)
+			if (fabs(w[r][c]) > fabs(w[p][c]))
+				p = r;
+		if (w[p][c] == 0.0)
+			return 1;
+		for (int j = 0; j < 2 * nb; j++) {
+			double t = w[c][j];
+			w[c][j] = w[p][j];
+			w[p][j] = t;
+		}
+		const double piv = w[c][c];
+		for (int j = 0; j < 2 * nb; j++)
+			w[c][j] /= piv;
+		for (int r = 0; r < nb; r++)
+			if (r != c && w[r][c] != 0.0) {
+				const double f = w[r][c];
+				for (int j = 0; j < 2 * nb; j++)
+					w[r][j] -= f * w[c][j];
+			}
+	}
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < nb; j++)
+			inv[i][j] = w[i][nb + j];
+	return 0;
+}
+
+int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
+			  const propagator_block *out)
+{
+	double mi[PROPAGATOR_MAX_DOF][PROPAGATOR_MAX_DOF];
+	if (nb < 1 || nb > PROPAGATOR_MAX_DOF || invert(nb, stride, M, mi))
+		return 1;
+	/* the state (s, s', f, f' h) over one step: the load's slope is scaled
+	 * by h so that f1 - f0 enters as a load, not a rate */
+	const int n = 4 * nb;
+	double a[NA][NA] = {{0}}, e[NA][NA];
+	for (int i = 0; i < nb; i++) {
+		a[i][nb + i] = h;
+		for (int j = 0; j < nb; j++) {
+			double mk = 0.0, mc = 0.0;
+			for (int k = 0; k < nb; k++) {
+				mk += mi[i][k] * K[k * stride + j];
+				mc += mi[i][k] * C[k * stride + j];
+			}
+			a[nb + i][j] = -mk * h;
+			a[nb + i][nb + j] = -mc * h;
+			a[nb + i][2 * nb + j] = mi[i][j] * h;
+		}
+		a[2 * nb + i][3 * nb + i] = 1.0; /* d f / d(t/h) = f1 - f0 */
+	}
+	expm(n, a, e);
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < nb; j++) {
+			const int o = i * stride + j;
+			out->ss[o] = e[i][j];
+			out->sv[o] = e[i][nb + j];
+			out->vs[o] = e[nb + i][j];
+			out->vv[o] = e[nb + i][nb + j];
+			/* f(t) = f0 + (f1 - f0) t / h: the columns of f and of f1 - f0 */
+			out->g1s[o] = e[i][3 * nb + j];
+			out->g0s[o] = e[i][2 * nb + j] - e[i][3 * nb + j];
+			out->g1v[o] = e[nb + i][3 * nb + j];
+			out->g0v[o] = e[nb + i][2 * nb + j] - e[nb + i][3 * nb + j];
+		}
+	return 0;
+}

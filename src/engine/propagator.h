@@ -17,4 +17,20 @@ typedef struct {
  * over h s, to rounding, for any omega h and any damping. */
 void propagator_make(double omega, double zeta, double M, double h, propagator *p);
 
+
+/* The largest block of lumped DOFs stepped together (the vehicle's). */
+#define PROPAGATOR_MAX_DOF 8
+
+/* The exact step of nb lumped DOFs M s'' + C s' + K s = f(t) over h s with
+ * f linear from f0 to f1: s1 = Pss s0 + Psv v0 + G0s f0 + G1s f1 and
+ * v1 = Pvs s0 + Pvv v0 + G0v f0 + G1v f1. M, K, C and the results are
+ * row-major nb x nb with rows `stride` doubles apart. 0 on success, 1 if
+ * M is singular. */
+typedef struct {
+	double *ss, *sv, *vs, *vv, *g0s, *g1s, *g0v, *g1v;
+} propagator_block;
+
+int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
+			  const propagator_block *out);
+
 #endif

@@ -70,6 +70,38 @@ general:
 	return dense_solve(n, MAXL, &a[0][0], b);
 }
 
+/* The lumped DOFs' exact step over dt: the vehicle and each TMD are
+ * blocks of their own (their DOFs meet only through the beam); 0 on
+ * success. */
+static int lumped_exact(sys *S, double dt)
+{
+	const vehicle_desc *v = &S->m->veh;
+	double Mt[MAXS][MAXS] = {{0}};
+	for (int i = 0; i < S->nv; i++)
+		for (int j = 0; j < S->nv; j++) {
+			Mt[i][j] = v->M[i][j];
+			S->Kt[i][j] = v->K[i][j];
+			S->Ct[i][j] = v->C[i][j];
+		}
+	for (int i = 0; i < S->ntmd; i++)
+		Mt[S->nv + i][S->nv + i] = S->Ms[S->nv + i];
+	for (int e = 0; e < S->nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->dof >= 0)
+			S->Kt[l->dof][l->dof] += l->k, S->Ct[l->dof][l->dof] += l->c;
+	}
+	if (S->ns && solver_invert(S->ns, Mt, S->Minv))
+		return 1;
+	for (int b = 0, nb; b < S->ns; b += nb) {
+		nb = b == 0 && S->nv ? S->nv : 1;
+		const propagator_block out = {&S->Lss[b][b], &S->Lsv[b][b], &S->Lvs[b][b], &S->Lvv[b][b],
+					      &S->L0s[b][b], &S->L1s[b][b], &S->L0v[b][b], &S->L1v[b][b]};
+		if (propagator_block_make(nb, MAXS, &Mt[b][b], &S->Kt[b][b], &S->Ct[b][b], dt, &out))
+			return 1;
+	}
+	return 0;
+}
+
 /* The step matrices for a step dt (s); clears the state. */
 static int setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_error *err)
 {
@@ -156,13 +188,16 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_erro
 			E[S->lk[e].dof][S->lk[e].dof] += S->lk[e].k + S->a1 * S->lk[e].c;
 	if (S->ns && solver_invert(S->ns, E, S->Einv))
 		return vbix_fail(err, VBIX_ENUMERIC, "solver: singular vehicle/TMD block");
+	if (S->exact && lumped_exact(S, dt))
+		return vbix_fail(err, VBIX_ENUMERIC, "solver: singular vehicle/TMD mass matrix");
 	/* Z = I - diag(k^) E^-1 restricted to the links' DOFs (bare forces: identity) */
 	for (int e = 0; e < S->nl; e++)
 		for (int f = 0; f < S->nl; f++) {
 			double z = e == f ? 1.0 : 0.0;
 			const link *le = &S->lk[e], *lf = &S->lk[f];
 			if (le->dof >= 0 && lf->dof >= 0)
-				z -= (le->k + S->a1 * le->c) * S->Einv[le->dof][lf->dof];
+				z -= S->exact ? le->k * S->L1s[le->dof][lf->dof] + le->c * S->L1v[le->dof][lf->dof]
+					      : (le->k + S->a1 * le->c) * S->Einv[le->dof][lf->dof];
 			S->Z[e][f] = z;
 		}
 	/* the vehicle and TMD blocks of E are uncoupled, so Z is block diagonal
@@ -276,9 +311,10 @@ static void vehicle_inertia(const sys *S, double *Rs)
  * inlined into step() for each padded mode count, the compiler sees fixed
  * loop bounds and keeps the state in registers. Its phases are marked
  * below. */
-static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n, const int exact)
+static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n, const int exact,
+							   const int ns)
 {
-	const int ns = S->ns, nl = S->nl;
+	const int nl = S->nl;
 	solver_place_axles(S, t);
 
 	/* the beam: Newmark, D q1 = Rq with q1' = a1 q1 - pq; exact, q1 = p + b1 F1
@@ -295,15 +331,29 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 			pq[j] = S->a1 * S->q[j] + S->qd[j];
 			Rq[j] = S->ra[j] * S->q[j] + S->rb[j] * S->qd[j] + S->Mq[j] * S->qa[j];
 		}
-	for (int i = 0; i < ns; i++) {
-		ps[i] = S->a1 * S->s[i] + S->sd[i];
-		Rs[i] = S->Ms[i] * (S->a0 * S->s[i] + S->a2 * S->sd[i] + S->sa[i]);
+	/* the lumped DOFs. Newmark: E s1 = Rs with s1' = a1 s1 - ps. Exact:
+	 * s1 = sig + L1s f1, s1' = sigv + L1v f1, f1 = fk + sum_e e_d y_e . q1 */
+	double sig[MAXS], sigv[MAXS], fk[MAXS];
+	if (exact) {
+		for (int i = 0; i < ns; i++) {
+			double a = 0.0, b = 0.0;
+			for (int j = 0; j < ns; j++) {
+				a += S->Lss[i][j] * S->s[j] + S->Lsv[i][j] * S->sd[j] + S->L0s[i][j] * S->fl[j];
+				b += S->Lvs[i][j] * S->s[j] + S->Lvv[i][j] * S->sd[j] + S->L0v[i][j] * S->fl[j];
+			}
+			sig[i] = a, sigv[i] = b, fk[i] = 0.0;
+		}
+	} else {
+		for (int i = 0; i < ns; i++) {
+			ps[i] = S->a1 * S->s[i] + S->sd[i];
+			Rs[i] = S->Ms[i] * (S->a0 * S->s[i] + S->a2 * S->sd[i] + S->sa[i]);
+		}
+		if (!S->mdiag)
+			vehicle_inertia(S, Rs);
+		for (int i = 0; i < S->nv; i++)
+			for (int j = 0; j < S->nv; j++)
+				Rs[i] += S->Cs[i][j] * ps[j];
 	}
-	if (!S->mdiag)
-		vehicle_inertia(S, Rs);
-	for (int i = 0; i < S->nv; i++)
-		for (int j = 0; j < S->nv; j++)
-			Rs[i] += S->Cs[i][j] * ps[j];
 
 	/* links: damping part of C p and static loads; act[] lists
 	 * the links that touch the beam this step, beam_f[] their force on it
@@ -314,18 +364,37 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		const link *l = &S->lk[e];
 		if (l->dof < 0) /* bare moving force */
 			continue;
-		double rel = ps[l->dof] - (l->on_beam ? dot(n, l->g, pq) : 0.0);
 		/* the road under the tyre: k r + c r' (0 on a smooth road, r = 0 for TMDs) */
 		double road = l->k * l->r + l->c * l->rd;
+		if (exact) {
+			/* the known part of k (w1 + r1) + c (w1' + r1') */
+			double kappa = road - (l->on_beam ? l->c * dot(n, l->g, pq) : 0.0);
+			fk[l->dof] += kappa;
+			if (!l->on_beam)
+				continue;
+			beam_f[na] = l->load - kappa;
+			act[na++] = e;
+			continue;
+		}
+		double rel = ps[l->dof] - (l->on_beam ? dot(n, l->g, pq) : 0.0);
 		Rs[l->dof] += l->c * rel + road;
 		if (!l->on_beam)
 			continue;
 		beam_f[na] = -l->c * rel + l->load - road;
 		act[na++] = e;
 	}
-	/* condense the lumped DOFs: Rq~ = Rq + sum_e (beam_f + k^_e (E^-1 Rs)_d) g_e */
-	double EinvRs[MAXS];
-	apply_einv(S, Rs, EinvRs);
+	/* condense the lumped DOFs: Rq~ = Rq + sum_e (beam_f + k^_e (E^-1 Rs)_d) g_e,
+	 * exact: + k s1_d + c s1'_d of the known part */
+	double EinvRs[MAXS], s1k[MAXS], v1k[MAXS];
+	if (exact)
+		for (int i = 0; i < ns; i++) {
+			double a = sig[i], b = sigv[i];
+			for (int j = 0; j < ns; j++)
+				a += S->L1s[i][j] * fk[j], b += S->L1v[i][j] * fk[j];
+			s1k[i] = a, v1k[i] = b;
+		}
+	else
+		apply_einv(S, Rs, EinvRs);
 	for (int e = 0; e < nl; e++) {
 		const link *l = &S->lk[e];
 		if (l->dof < 0 && l->on_beam)
@@ -335,7 +404,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	for (int a = 0; a < na; a++) {
 		int e = act[a];
 		const link *l = &S->lk[e];
-		double f = beam_f[a] + S->khat[e] * EinvRs[l->dof];
+		double f = beam_f[a] + (exact ? l->k * s1k[l->dof] + l->c * v1k[l->dof] : S->khat[e] * EinvRs[l->dof]);
 		for (int j = 0; j < n; j++)
 			Rq[j] += f * l->g[j];
 	}
@@ -396,9 +465,36 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	}
 	/* back-substitute the lumped DOFs: E s = Rs + sum_e e_d (y_e . q) */
 	double sn[MAXS];
-	for (int a = 0; a < na; a++)
-		Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
-	apply_einv(S, Rs, sn);
+	if (exact) {
+		for (int a = 0; a < na; a++)
+			fk[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
+		for (int i = 0; i < ns; i++) {
+			double a = sig[i], b = sigv[i];
+			for (int j = 0; j < ns; j++)
+				a += S->L1s[i][j] * fk[j], b += S->L1v[i][j] * fk[j];
+			sn[i] = a, sig[i] = b; /* sig: now s1' */
+		}
+		double r[MAXS];
+		for (int i = 0; i < ns; i++) {
+			double a = fk[i];
+			for (int j = 0; j < ns; j++)
+				a -= S->Ct[i][j] * sig[j] + S->Kt[i][j] * sn[j];
+			r[i] = a;
+		}
+		for (int i = 0; i < ns; i++) {
+			double a = 0.0;
+			for (int j = 0; j < ns; j++)
+				a += S->Minv[i][j] * r[j];
+			S->sa[i] = a;
+			S->s[i] = sn[i];
+			S->sd[i] = sig[i];
+			S->fl[i] = fk[i];
+		}
+	} else {
+		for (int a = 0; a < na; a++)
+			Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
+		apply_einv(S, Rs, sn);
+	}
 	const double hdt = 0.5 * S->dt;
 	if (exact) {
 		/* F1 = the known force less the links' stiffness part G W q1 */
@@ -423,33 +519,48 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 			S->q[j] = qn[j];
 		}
 	}
-	for (int i = 0; i < ns; i++) {
-		double an = S->a0 * (sn[i] - S->s[i]) - S->a2 * S->sd[i] - S->sa[i];
-		S->sd[i] += hdt * (S->sa[i] + an);
-		S->sa[i] = an;
-		S->s[i] = sn[i];
-	}
+	if (!exact)
+		for (int i = 0; i < ns; i++) {
+			double an = S->a0 * (sn[i] - S->s[i]) - S->a2 * S->sd[i] - S->sa[i];
+			S->sd[i] += hdt * (S->sa[i] + an);
+			S->sa[i] = an;
+			S->s[i] = sn[i];
+		}
 	observe(S, n);
 	return VBIX_OK;
 }
 
 /* The step with the padded mode count known at compile time for the usual
  * sizes: loops of fixed length unroll and vectorise without tails. */
+/* The exact step for a padded mode count n and ns lumped DOFs fixed at
+ * compile time where they are usual (a quarter car with or without a TMD). */
+static inline __attribute__((always_inline)) int step_exact_n(sys *S, double t, const int n)
+{
+	switch (S->ns) {
+	case 2:
+		return step_body(S, t, n, 1, 2);
+	case 3:
+		return step_body(S, t, n, 1, 3);
+	default:
+		return step_body(S, t, n, 1, S->ns);
+	}
+}
+
 static int step_exact(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
-		return step_body(S, t, 4, 1);
+		return step_exact_n(S, t, 4);
 	case 8:
-		return step_body(S, t, 8, 1);
+		return step_exact_n(S, t, 8);
 	case 12:
-		return step_body(S, t, 12, 1);
+		return step_exact_n(S, t, 12);
 	case 16:
-		return step_body(S, t, 16, 1);
+		return step_exact_n(S, t, 16);
 	case 20:
-		return step_body(S, t, 20, 1);
+		return step_exact_n(S, t, 20);
 	default:
-		return step_body(S, t, S->np, 1);
+		return step_body(S, t, S->np, 1, S->ns);
 	}
 }
 
@@ -457,17 +568,17 @@ static int step_newmark(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
-		return step_body(S, t, 4, 0);
+		return step_body(S, t, 4, 0, S->ns);
 	case 8:
-		return step_body(S, t, 8, 0);
+		return step_body(S, t, 8, 0, S->ns);
 	case 12:
-		return step_body(S, t, 12, 0);
+		return step_body(S, t, 12, 0, S->ns);
 	case 16:
-		return step_body(S, t, 16, 0);
+		return step_body(S, t, 16, 0, S->ns);
 	case 20:
-		return step_body(S, t, 20, 0);
+		return step_body(S, t, 20, 0, S->ns);
 	default:
-		return step_body(S, t, S->np, 0);
+		return step_body(S, t, S->np, 0, S->ns);
 	}
 }
 
@@ -503,6 +614,76 @@ static double axle_force(const sys *S, int e)
 		wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
 	}
 	return f + l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
+}
+
+/* The moment and shear peak where an axle stands on their section: a
+ * kink and a jump of the static part that samples miss by up to v dt / 2
+ * of the axle's travel. When an axle crosses a section (sim.x_obs or a
+ * crack) between the last sample and this one, the load effects are
+ * evaluated at the crossing, with the axle just left and just right of
+ * it: the modal coordinates by cubic Hermite interpolation, the forces
+ * linearly, the axles where they are then. */
+static void cross_sections(sys *S, out_state *o, double t, const double *fa, const double *ftmd)
+{
+	const loads *ld = &o->ld;
+	const int n = S->n;
+	for (int c = 0; c < ld->nsec; c++) {
+		const double xs = ld->xs[c];
+		for (int e = 0; e < S->nax; e++) {
+			const link *l = &S->lk[e];
+			const double x0 = S->prev_x[e], x1 = l->x;
+			if (!(x0 < xs && x1 >= xs))
+				continue;
+			const double th = (xs - x0) / (x1 - x0), h = t - S->prev_t;
+			const double th2 = th * th, th3 = th2 * th;
+			const double h00 = 2 * th3 - 3 * th2 + 1, h10 = (th3 - 2 * th2 + th) * h;
+			const double h01 = -2 * th3 + 3 * th2, h11 = (th3 - th2) * h;
+			double q[VBIX_MAX_MODES];
+			for (int j = 0; j < n; j++)
+				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
+			double fx[MAXL], ff[MAXL], gb[MAXL][VBIX_MAX_MODES];
+			const double *fg[MAXL];
+			int nf = 0, self = -1;
+			for (int a = 0; a < S->nax; a++) {
+				const double xa = S->prev_x[a] + th * (S->lk[a].x - S->prev_x[a]);
+				if (!(xa >= 0.0 && xa <= S->m->p.L) && a != e)
+					continue;
+				if (a == e)
+					self = nf;
+				fx[nf] = a == e ? xs : xa;
+				ff[nf] = S->prev_fa[a] + th * (fa[a] - S->prev_fa[a]);
+				modes_sample(S->m->md, fx[nf], gb[nf], NULL);
+				fg[nf] = gb[nf];
+				nf++;
+			}
+			for (int i = 0; i < S->ntmd; i++) {
+				fx[nf] = S->m->tmd[i].x;
+				ff[nf] = S->prev_ftmd[i] + th * (ftmd[i] - S->prev_ftmd[i]);
+				fg[nf++] = S->lk[S->nax + i].g;
+			}
+			const loads_forces F = {nf, fx, ff, fg};
+			double dq[VBIX_MAX_MODES];
+			loads_correction(ld, &F, q, dq);
+			for (int side = 0; side < 2; side++) {
+				/* the axle right of the section (the shear left of it), then left */
+				fx[self] = side ? nextafter(xs, -INFINITY) : xs;
+				out_section_peak(o, &F, dq, c, S->prev_t + th * h);
+			}
+		}
+	}
+}
+
+/* Keeps what cross_sections needs of this sample. */
+static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
+{
+	for (int j = 0; j < S->n; j++)
+		S->prev_q[j] = S->q[j], S->prev_qd[j] = S->qd[j];
+	for (int e = 0; e < S->nax; e++)
+		S->prev_fa[e] = fa[e], S->prev_x[e] = S->lk[e].x;
+	for (int i = 0; i < S->ntmd; i++)
+		S->prev_ftmd[i] = ftmd[i];
+	S->prev_t = t;
+	S->have_prev = 1;
 }
 
 /* Hands the state after a step to the outputs; amin[] tracks each axle's
@@ -552,6 +733,10 @@ static int record(sys *S, out_state *o, double t, long k, int in_passage, double
 		ff[nf] = l->k * stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
 		fg[nf++] = l->g;
 	}
+	const double *ftmd = ff + nf - S->ntmd;
+	if (in_passage && S->have_prev && o->with_loads)
+		cross_sections(S, o, t, fa, ftmd);
+	keep_sample(S, t, fa, ftmd);
 	smp.ntmd = S->ntmd;
 	smp.tmd_disp = S->s + S->nv;
 	smp.stroke = stroke;
@@ -594,6 +779,62 @@ static void modal_force(sys *S)
 {
 	for (int j = 0; j < S->n; j++)
 		S->F[j] = S->Mq[j] * S->qa[j] + S->Cq[j] * S->qd[j] + S->Kq[j] * S->q[j];
+	if (!S->exact)
+		return;
+	/* and the link forces on the lumped DOFs, M s'' + Ct s' + Kt s */
+	for (int i = 0; i < S->ns; i++) {
+		double f = 0.0;
+		for (int j = 0; j < S->ns; j++) {
+			const double mij = i < S->nv && j < S->nv ? S->m->veh.M[i][j] : (i == j) * S->Ms[i];
+			f += mij * S->sa[j] + S->Ct[i][j] * S->sd[j] + S->Kt[i][j] * S->s[j];
+		}
+		S->fl[i] = f;
+	}
+}
+
+/* The vehicle leaves the span at the passage's last sample: its axles
+ * still on the span there go onto the road. Their contact's rate jumps
+ * with the convective term (the beam's end slope times v), and with it the
+ * lumped DOFs' accelerations: those just after are the free phase's first.
+ * 1 if any axle left. */
+static int leave_span(sys *S)
+{
+	int left = 0;
+	for (int e = 0; e < S->nax; e++) {
+		link *l = &S->lk[e];
+		if (l->on_beam && l->dof >= 0) {
+			l->on_beam = 0;
+			memset(l->g, 0, sizeof(double) * S->n);
+			memset(l->h, 0, sizeof(double) * S->n);
+			left = 1;
+		}
+	}
+	if (!left)
+		return 0;
+	double f[MAXS] = {0};
+	for (int e = 0; e < S->nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->dof < 0)
+			continue;
+		double u = l->r, ud = l->rd;
+		if (l->on_beam)
+			u += dot(S->n, l->g, S->q), ud += dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+		f[l->dof] += l->k * u + l->c * ud;
+	}
+	for (int i = 0; i < S->ns; i++) {
+		double r = f[i];
+		for (int j = 0; j < S->ns; j++)
+			r -= S->Ct[i][j] * S->sd[j] + S->Kt[i][j] * S->s[j];
+		f[i] = r;
+	}
+	for (int i = 0; i < S->ns; i++) {
+		double a = 0.0;
+		for (int j = 0; j < S->ns; j++)
+			a += S->Minv[i][j] * f[j];
+		S->sa[i] = a;
+	}
+	modal_force(S);
+	return 1;
 }
 
 /* Carries the state over to the step matrices of a new step dt (s). */
@@ -609,7 +850,7 @@ static int restep(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_err
 			memcpy(S->qa, old->qa, sizeof S->qa);
 		memcpy(S->s, old->s, sizeof S->s), memcpy(S->sd, old->sd, sizeof S->sd),
 			memcpy(S->sa, old->sa, sizeof S->sa);
-		memcpy(S->F, old->F, sizeof S->F);
+		memcpy(S->F, old->F, sizeof S->F), memcpy(S->fl, old->fl, sizeof S->fl);
 		/* the axles' contact state: place_axles updates it from here on */
 		for (int e = 0; e < S->nax; e++) {
 			S->lk[e].on_beam = old->lk[e].on_beam;
@@ -661,6 +902,8 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 					       t, k);
 			else
 				rc = record(S, o, t, k, k < n_pass ? 1 : k > n_pass ? 0 : n_total > n_pass ? 2 : 1, amin, err);
+			if (!rc && k == n_pass && n_total > n_pass && S->exact && leave_span(S))
+				rc = record(S, o, t, k, 3, amin, err);
 		}
 	}
 	if (!rc)

@@ -125,6 +125,22 @@ void out_loads(out_state *o, out_sample *s, int in_passage)
 	}
 }
 
+void out_section_peak(out_state *o, const loads_forces *F, const double *dq, int c, double t)
+{
+	vbix_case_result *res = o->res;
+	double M, V;
+	loads_section(&o->ld, F, dq, c, &M, &V);
+	if (c > 0) {
+		if (M > res->crack_moment[c - 1])
+			res->crack_moment[c - 1] = M;
+		return;
+	}
+	if (fabs(M) > res->passage.v[VBIX_MOMENT])
+		res->passage.v[VBIX_MOMENT] = fabs(M), o->peak_t[0][VBIX_MOMENT] = t;
+	if (fabs(V) > res->passage.v[VBIX_SHEAR])
+		res->passage.v[VBIX_SHEAR] = fabs(V), o->peak_t[0][VBIX_SHEAR] = t;
+}
+
 int out_open(out_state *o, vbix_case_result *res, vbix_history *hist, const vbix_history_opts *opts,
 	     const vbix_model *m, int ntmd, int nmodes, long nsteps, vbix_error *err)
 {

@@ -52,7 +52,8 @@ typedef struct {
 	double row[OUT_MAXCOLS];      /* the row being streamed */
 	int with_loads;               /* moment and shear from the loads (out_open had a model) */
 	/* the two samples before this one, |value| of each peak quantity, for
-	 * the parabola through a local maximum (out_refine) */
+	 * the parabola through a local maximum (out_refine): back[nback & 1]
+	 * the older */
 	double back[2][VBIX_NPEAK];
 	double back_t;  /* s, time of the last sample */
 	int back_phase; /* its in_passage */
@@ -82,6 +83,11 @@ int out_open(out_state *o, vbix_case_result *res, vbix_history *hist, const vbix
  * the passage and the envelope. Cost O(nforce x modes) per section. */
 void out_loads(out_state *o, out_sample *s, int in_passage);
 
+/* The load effects at section c (0: sim.x_obs, then the cracks) of the
+ * loads F with dq (loads_correction) at time t (s) between samples: the
+ * passage's moment and shear peaks, or the crack's moment. */
+void out_section_peak(out_state *o, const loads_forces *F, const double *dq, int c, double t);
+
 /* The VBIX_ENUMERIC failure of sample s of step k, naming its first
  * quantity that is not finite, t and k. */
 int out_nonfinite(const out_sample *s, long k, vbix_error *err);
@@ -92,19 +98,22 @@ int out_history_row(out_state *o, const out_sample *s, vbix_error *err);
 /* Between samples the peak of a smooth quantity is higher than the samples
  * around it: when the last sample is a local maximum of |value| within 1 %
  * of its phase's peak, the vertex of the parabola through it and its two
- * neighbours (equal steps) updates that peak. Not the moment and shear,
- * whose peaks are kinks and jumps under a moving load. */
+ * neighbours (equal steps) updates that peak. Not the moment and shear of
+ * the passage, whose peaks are kinks and jumps under a moving load (the
+ * solver evaluates them where an axle crosses the section). */
 static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 {
 	vbix_case_result *res = o->res;
+	double *back0 = o->back[o->nback & 1], *back1 = o->back[!(o->nback & 1)];
 	if (o->nback >= 2) {
 		const int ph = o->back_phase;
+		const double *pk = ph ? res->passage.v : res->free.v;
 		for (int i = 0; i < VBIX_NPEAK; i++) {
-			if (i == VBIX_MOMENT || i == VBIX_SHEAR)
+			const double b = back1[i];
+			if (!(b >= 0.99 * pk[i]))
 				continue;
-			const double a = o->back[0][i], b = o->back[1][i], c = fabs(s->val[i]);
-			const double pk = ph ? res->passage.v[i] : res->free.v[i];
-			if (!(b >= 0.99 * pk && b >= a && b >= c && 2 * b - a - c > 0))
+			const double a = back0[i], c = fabs(s->val[i]);
+			if (!(b >= a && b >= c && 2 * b - a - c > 0) || (ph == 1 && (i == VBIX_MOMENT || i == VBIX_SHEAR)))
 				continue;
 			const double den = 2 * b - a - c;
 			const double top = b + (a - c) * (a - c) / (8 * den);
@@ -115,10 +124,9 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 				res->free.v[i] = top, o->peak_t[1][i] = when;
 		}
 	}
-	for (int i = 0; i < VBIX_NPEAK; i++) {
-		o->back[0][i] = o->back[1][i];
-		o->back[1][i] = fabs(s->val[i]);
-	}
+	/* the oldest row becomes the newest */
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		back0[i] = fabs(s->val[i]);
 	o->back_t = s->t;
 	o->back_phase = in_passage;
 	o->nback++;
@@ -128,7 +136,9 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
  * shear (out_loads); a quantity that is not finite fails with VBIX_ENUMERIC
  * naming it, t and k; otherwise updates the peaks of the passage
  * (in_passage 1) or the free phase (0), or both (2: the passage's last
- * sample is where the free vibration starts), the minimum contact force, the strokes,
+ * sample is where the free vibration starts; 3: that instant again just
+ * after the vehicle left, free phase only, no row), the minimum contact
+ * force, the strokes,
  * and keeps or streams the row. Inline: it runs once per step and the
  * solver's sample is mostly registers. */
 static inline int out_record(out_state *o, out_sample *s, long k, int in_passage, vbix_error *err)
@@ -140,7 +150,11 @@ static inline int out_record(out_state *o, out_sample *s, long k, int in_passage
 	 * fails every comparison, +inf is above any maximum and DBL_MAX), where
 	 * it ends the run. */
 	vbix_case_result *res = o->res;
-	out_refine(o, s, in_passage);
+	const int again = in_passage == 3; /* the same instant again, for the free phase only */
+	if (again)
+		in_passage = 0;
+	else
+		out_refine(o, s, in_passage);
 	/* the overall peaks are the larger phase peaks (out_close) */
 	vbix_peaks *pk = in_passage ? &res->passage : &res->free;
 	double *when = o->peak_t[!in_passage];
@@ -173,7 +187,7 @@ static inline int out_record(out_state *o, out_sample *s, long k, int in_passage
 			res->max_stroke[i] = a;
 		}
 	}
-	if (!o->hist || (size_t)k % o->every)
+	if (!o->hist || again || (size_t)k % o->every)
 		return VBIX_OK;
 	return out_history_row(o, s, err);
 }

@@ -40,6 +40,14 @@ typedef struct {
 	int exact;
 	double pa11[NP], pa12[NP], pb0[NP], pa21[NP], pa22[NP], pc0[NP], alpha[NP], iMq[NP];
 	double F[NP];
+	/* exact stepping of the lumped DOFs (propagator_block_make): over dt,
+	 * s1 = Lss s0 + Lsv s0' + L0s f0 + L1s f1, s1' likewise (Lv*), f the
+	 * link forces on them k (w + r) + c (w' + r'); Kt, Ct with the links'
+	 * springs and dashpots to the beam or road, Minv; fl the current f */
+	double Lss[MAXS][MAXS], Lsv[MAXS][MAXS], L0s[MAXS][MAXS], L1s[MAXS][MAXS];
+	double Lvs[MAXS][MAXS], Lvv[MAXS][MAXS], L0v[MAXS][MAXS], L1v[MAXS][MAXS];
+	double Kt[MAXS][MAXS], Ct[MAXS][MAXS], Minv[MAXS][MAXS];
+	double fl[MAXS];
 	double phi_obs[NP];
 	/* lumped: Ms the diagonal of the mass matrix, Mv the vehicle's full one
 	 * when it has off-diagonal terms (mdiag = 0: the semi-trailer) */
@@ -59,6 +67,10 @@ typedef struct {
 	double x_ref, v_ref;        /* vehicle position and speed at the current step */
 	double obs[3];              /* bridge displacement, velocity, acceleration at x_obs */
 	double wt[VBIX_MAX_TMDS];   /* beam displacement under each TMD */
+	/* the last sample, for the load effects when an axle crosses a section
+	 * between samples (solver.c, cross_sections) */
+	double prev_q[NP], prev_qd[NP], prev_fa[MAXL], prev_ftmd[MAXL], prev_x[MAXL], prev_t;
+	int have_prev;
 	/* state */
 	double q[NP], qd[NP], qa[NP];
 	double s[MAXS], sd[MAXS], sa[MAXS];
