@@ -147,6 +147,10 @@ static void choose_dt_free(vbix_model *m)
 #define LOAD_STEPS 32.0
 #define SAMPLE_STEPS 20.0
 #define SAMPLE_MODE 5
+/* with the convective term the tyre feels v w', whose modes fall off one
+ * power of j slower than w's: the vehicle's accelerations carry higher
+ * modes */
+#define SAMPLE_MODE_CONVECTIVE 7
 #define SAMPLE_DECAY 8.0
 
 static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
@@ -160,7 +164,8 @@ static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
 		f_load = fmax(f_load, p->road_n_max * v_max);
 	/* and any higher mode whose transient outlasts the passage (an undamped
 	 * or lightly damped beam rings in every mode) */
-	int js = m->n < SAMPLE_MODE ? m->n : SAMPLE_MODE;
+	const int jmin = p->convective ? SAMPLE_MODE_CONVECTIVE : SAMPLE_MODE;
+	int js = m->n < jmin ? m->n : jmin;
 	while (js < m->n && p->zeta * m->mode[js].omega * passage < SAMPLE_DECAY)
 		js++;
 	const double f_sample = m->mode[js - 1].f_hz;

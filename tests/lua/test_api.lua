@@ -119,7 +119,10 @@ for _, q in ipairs{"bridge_disp", "bridge_acc", "body_acc", "wheel_vel"} do
 	close(r.control_pct.overall[q], 100 * (no[q] - with[q]) / no[q], 1e-9, "control_pct." .. q)
 	local hist, peak = r.history.no_tmd[q], 0
 	for i = 1, #hist do peak = math.max(peak, math.abs(hist[i])) end
-	close(peak, no[q], 1e-12, "history peak of " .. q)
+	-- the peak is the largest sample, or the vertex of the parabola through
+	-- it and its neighbours, just above
+	check(no[q] >= peak * (1 - 1e-12) and no[q] <= peak * (1 + 1e-3),
+	      ("history peak of %s: %.12g, largest sample %.12g"):format(q, no[q], peak))
 end
 close(r.daf, r.cases.no_tmd.passage.bridge_disp / r.static_deflection, 1e-12, "daf")
 local H = r.history.no_tmd
