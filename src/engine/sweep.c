@@ -145,27 +145,33 @@ typedef struct {
 	const vbix_params *base;
 	const vbix_sweep_axis *axes;
 	int naxes;
-	vbix_sweep_row *rows;
-	size_t nrows;
+	const size_t *index;  /* grid indices to run, NULL = 0 .. nrun - 1 */
+	size_t nrun;          /* rows to run */
+	vbix_sweep_row *rows; /* nrun slots, or NULL when nothing is kept */
 	atomic_size_t next, done;
 	atomic_int cancel;
-	vbix_sweep_progress progress;
-	void *ctx;
+	const vbix_sweep_opts *opts;
 	pthread_mutex_t lock;
 } sweep_job;
 
-static void run_row(sweep_job *J, size_t r)
+void vbix_sweep_row_values(const vbix_sweep_axis *axes, int naxes, size_t index, double *values)
 {
-	vbix_sweep_row *row = &J->rows[r];
+	size_t rest = index;
+	for (int a = naxes - 1; a >= 0; a--) {
+		values[a] = axes[a].values[rest % (size_t)axes[a].n];
+		rest /= (size_t)axes[a].n;
+	}
+}
+
+/* Runs grid row index into *row (every field set). */
+static void run_row(const sweep_job *J, size_t index, vbix_sweep_row *row)
+{
 	vbix_params p = *J->base;
 	vbix_error err;
 	vbix_error_clear(&err);
-	size_t rest = r;
-	for (int a = J->naxes - 1; a >= 0; a--) {
-		const vbix_sweep_axis *ax = &J->axes[a];
-		row->values[a] = ax->values[rest % ax->n];
-		rest /= ax->n;
-	}
+	memset(row, 0, sizeof *row);
+	row->index = index;
+	vbix_sweep_row_values(J->axes, J->naxes, index, row->values);
 	int rc = VBIX_OK;
 	for (int a = 0; a < J->naxes && !rc; a++)
 		rc = vbix_param_set_number(&p, J->axes[a].key, row->values[a], &err);
@@ -182,30 +188,35 @@ static void run_row(sweep_job *J, size_t r)
 static void *worker(void *arg)
 {
 	sweep_job *J = arg;
+	const vbix_sweep_opts *o = J->opts;
+	vbix_sweep_row scratch; /* when the rows are not kept */
 	for (;;) {
 		if (atomic_load(&J->cancel))
 			break;
 		size_t r = atomic_fetch_add(&J->next, 1);
-		if (r >= J->nrows)
+		if (r >= J->nrun)
 			break;
-		run_row(J, r);
+		vbix_sweep_row *row = J->rows ? &J->rows[r] : &scratch;
+		run_row(J, J->index ? J->index[r] : r, row);
 		size_t done = atomic_fetch_add(&J->done, 1) + 1;
-		if (J->progress) {
+		if (o->row_done || o->progress) {
 			pthread_mutex_lock(&J->lock);
-			if (J->progress(J->ctx, done, J->nrows))
-				atomic_store(&J->cancel, 1);
+			if (!atomic_load(&J->cancel)) {
+				int stop = o->row_done && o->row_done(o->ctx, row);
+				if (!stop && o->progress)
+					stop = o->progress(o->ctx, done, J->nrun);
+				if (stop)
+					atomic_store(&J->cancel, 1);
+			}
 			pthread_mutex_unlock(&J->lock);
 		}
 	}
 	return NULL;
 }
 
-int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, int jobs,
-	       vbix_sweep_progress progress, void *ctx, vbix_sweep_row **rows_out, size_t *nrows_out,
-	       vbix_error *err)
+int vbix_sweep_size(const vbix_sweep_axis *axes, int naxes, size_t *nrows, vbix_error *err)
 {
-	*rows_out = NULL;
-	*nrows_out = 0;
+	*nrows = 0;
 	if (naxes < 1 || naxes > VBIX_SWEEP_MAX_AXES)
 		return vbix_fail(err, VBIX_EINPUT, "sweep: 1 to %d --vary axes, not %d", VBIX_SWEEP_MAX_AXES,
 				 naxes);
@@ -216,30 +227,55 @@ int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, 
 		for (int b = 0; b < a; b++)
 			if (!strcmp(axes[a].key, axes[b].key))
 				return vbix_fail(err, VBIX_EINPUT, "sweep: %s varied twice", axes[a].key);
+		if (axes[a].n < 1 || !axes[a].values)
+			return vbix_fail(err, VBIX_EINPUT, "sweep: %s has no values", axes[a].key);
 		total *= axes[a].n;
 	}
 	if (total > VBIX_SWEEP_MAX_ROWS)
 		return vbix_fail(err, VBIX_EINPUT, "sweep: %.0f runs, more than the limit of %d; use fewer values",
 				 total, VBIX_SWEEP_MAX_ROWS);
-	sweep_job J = {.base = base,
-		       .axes = axes,
-		       .naxes = naxes,
-		       .nrows = (size_t)total,
-		       .progress = progress,
-		       .ctx = ctx};
+	*nrows = (size_t)total;
+	return VBIX_OK;
+}
+
+int vbix_sweep_run(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, const vbix_sweep_opts *opts,
+		   vbix_sweep_row **rows_out, size_t *nrows_out, vbix_error *err)
+{
+	static const vbix_sweep_opts defaults;
+	if (rows_out)
+		*rows_out = NULL;
+	if (nrows_out)
+		*nrows_out = 0;
+	if (!opts)
+		opts = &defaults;
+	size_t grid;
+	int rc = vbix_sweep_size(axes, naxes, &grid, err);
+	if (rc)
+		return rc;
+	size_t nrun = opts->index ? opts->nindex : grid;
+	for (size_t i = 0; opts->index && i < nrun; i++)
+		if (opts->index[i] >= grid)
+			return vbix_fail(err, VBIX_EINPUT,
+					 "sweep: grid index %zu, the grid has %zu rows (0 to %zu)", opts->index[i],
+					 grid, grid - 1);
+	sweep_job J =
+		{.base = base, .axes = axes, .naxes = naxes, .index = opts->index, .nrun = nrun, .opts = opts};
 	atomic_init(&J.next, 0);
 	atomic_init(&J.done, 0);
 	atomic_init(&J.cancel, 0);
-	J.rows = calloc(J.nrows, sizeof *J.rows);
-	if (!J.rows)
-		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu sweep rows", J.nrows);
+	if (rows_out && nrun) {
+		J.rows = calloc(nrun, sizeof *J.rows);
+		if (!J.rows)
+			return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu sweep rows", nrun);
+	}
 	pthread_mutex_init(&J.lock, NULL);
+	int jobs = opts->jobs;
 	if (jobs <= 0) {
 		long nc = sysconf(_SC_NPROCESSORS_ONLN);
 		jobs = nc > 0 ? (int)nc : 1;
 	}
-	if ((size_t)jobs > J.nrows)
-		jobs = (int)J.nrows;
+	if ((size_t)jobs > nrun)
+		jobs = nrun ? (int)nrun : 1;
 	if (jobs > 256)
 		jobs = 256;
 	pthread_t th[256];
@@ -255,7 +291,17 @@ int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, 
 		free(J.rows);
 		return vbix_fail(err, VBIX_ECANCEL, "sweep cancelled");
 	}
-	*rows_out = J.rows;
-	*nrows_out = J.nrows;
+	if (rows_out)
+		*rows_out = J.rows;
+	if (nrows_out)
+		*nrows_out = nrun;
 	return VBIX_OK;
+}
+
+int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, int jobs,
+	       vbix_sweep_progress progress, void *ctx, vbix_sweep_row **rows_out, size_t *nrows_out,
+	       vbix_error *err)
+{
+	vbix_sweep_opts o = {.jobs = jobs, .progress = progress, .ctx = ctx};
+	return vbix_sweep_run(base, axes, naxes, &o, rows_out, nrows_out, err);
 }

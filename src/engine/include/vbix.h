@@ -552,6 +552,7 @@ typedef struct {
 	vbix_run_result result;
 	vbix_status status; /* VBIX_OK, or why this point failed */
 	char msg[320];
+	size_t index; /* its grid index: 0-based, row-major (first axis slowest) */
 } vbix_sweep_row;
 
 /* Parses "START:STOP:STEP" or "V1,V2,..." (units allowed, as --set) for key
@@ -572,6 +573,43 @@ typedef int (*vbix_sweep_progress)(void *ctx, size_t done, size_t total);
  * VBIX_SWEEP_MAX_ROWS fail the whole call. */
 int vbix_sweep(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, int jobs,
 	       vbix_sweep_progress progress, void *ctx, vbix_sweep_row **rows, size_t *nrows, vbix_error *err);
+
+/* Checks the axes (1 to VBIX_SWEEP_MAX_AXES known keys, none twice, at most
+ * VBIX_SWEEP_MAX_ROWS points) and gives the number of grid rows in *nrows. */
+int vbix_sweep_size(const vbix_sweep_axis *axes, int naxes, size_t *nrows, vbix_error *err);
+
+/* The value on each axis of grid row index (< the grid size), into values[naxes]. */
+void vbix_sweep_row_values(const vbix_sweep_axis *axes, int naxes, size_t index, double *values);
+
+/* Called once per finished row, one call at a time (under the sweep's lock,
+ * from whichever thread ran it), in the order rows finish, which is not the
+ * grid order with several threads; row->index says which it is. row is only
+ * valid during the call. Return non-zero to stop the sweep: rows already
+ * running finish without further calls, and vbix_sweep_run returns
+ * VBIX_ECANCEL. */
+typedef int (*vbix_sweep_row_done)(void *ctx, const vbix_sweep_row *row);
+
+/* How vbix_sweep_run runs (zero-initialise, then set what you need). */
+typedef struct {
+	int jobs; /* threads; <= 0: one per core */
+	/* run only these grid indices (each < the grid size), started in this
+	 * order; NULL: every row of the grid. nindex may be 0 (nothing to run). */
+	const size_t *index;
+	size_t nindex;
+	vbix_sweep_row_done row_done; /* may be NULL */
+	vbix_sweep_progress progress; /* may be NULL; total is the number of rows run */
+	void *ctx;                    /* for row_done and progress */
+} vbix_sweep_opts;
+
+/* The general sweep: the rows of opts->index (or the whole grid) over base,
+ * each handed to opts->row_done as it finishes. With rows non-NULL, *rows
+ * (*nrows of them, free()) also keeps them in the order of opts->index (grid
+ * order without it); with rows NULL nothing is kept, so memory does not grow
+ * with the grid. A row's result depends only on base, the axes and its grid
+ * index: not on the threads, the subset or the order. opts NULL = every row
+ * on one thread per core. vbix_sweep is this with jobs, progress and ctx. */
+int vbix_sweep_run(const vbix_params *base, const vbix_sweep_axis *axes, int naxes, const vbix_sweep_opts *opts,
+		   vbix_sweep_row **rows, size_t *nrows, vbix_error *err);
 
 /* ---- the result schema ---- */
 
