@@ -4,6 +4,8 @@ add_library(vbix_output STATIC
   report.c
   report_stats.c
   outfile.c
+  json.c
+  sweep_jsonl.c
   plot.c
   gp_proc.c
   gp_script.c

@@ -252,6 +252,52 @@ int outfile_reserve(outfile *o, const char *path, vbix_error *err)
 	return 0;
 }
 
+int outfile_open_inplace(outfile *o, const char *path, long long keep, vbix_error *err)
+{
+	memset(o, 0, sizeof *o);
+	o->name = strdup(path);
+	if (!o->name)
+		return fail(err, path, ENOMEM, NULL);
+	if (is_stdout_name(path) && keep < 0) {
+		o->f = stdout;
+		o->is_stdout = 1;
+		return 0;
+	}
+	int fd = keep < 0 ? open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)
+			  : open(path, O_WRONLY | O_CLOEXEC);
+	struct stat st;
+	int e = 0;
+	if (fd < 0)
+		e = errno;
+	else if (keep >= 0 && (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)))
+		e = ENOTSUP;
+	else if (keep >= 0 && (ftruncate(fd, (off_t)keep) != 0 || lseek(fd, 0, SEEK_END) < 0))
+		e = errno;
+	if (!e && !(o->f = sink_open(fd, &o->sink)))
+		e = ENOMEM;
+	if (e) {
+		if (fd >= 0)
+			close(fd);
+		fail(err, path, e, e == ENOTSUP ? "not a regular file" : NULL);
+		clear(o);
+		return e;
+	}
+	setvbuf(o->f, NULL, _IOFBF, (size_t)1 << 16);
+	return 0;
+}
+
+int outfile_flush(outfile *o, vbix_error *err)
+{
+	if (o->is_stdout) {
+		int e = outfile_check_stream(stdout);
+		return e ? fail(err, o->name, e, NULL) : 0;
+	}
+	sink_fd *s = o->sink;
+	int bad = fflush(o->f) != 0 || ferror(o->f);
+	int e = s && s->error ? s->error : bad ? EIO : 0;
+	return e ? fail(err, o->name, e, NULL) : 0;
+}
+
 /* stdout once outfile_wrap_stdout replaced it (the first error on fd 1). */
 static FILE *wrapped_stdout;
 static sink_fd *stdout_sink;

@@ -42,6 +42,21 @@ int outfile_open(outfile *o, const char *path, vbix_error *err);
  * Standard output and /dev/null are refused. */
 int outfile_reserve(outfile *o, const char *path, vbix_error *err);
 
+/* Opens path to be written in place as the data comes, without a
+ * temporary, for output that must survive the program being killed (sweep
+ * shards): keep < 0 creates or empties the file (any writable file: a FIFO
+ * or a device too; "-" and the other names of stdout are standard output);
+ * keep >= 0 opens an existing regular file, cuts it to keep bytes and
+ * appends. Returns 0 or an errno with err naming the file. Writes go
+ * through a 64 KiB buffer, so a line flushed with outfile_flush reaches
+ * the file in one write. outfile_commit closes it (checked); abort closes
+ * it and leaves what was written. */
+int outfile_open_inplace(outfile *o, const char *path, long long keep, vbix_error *err);
+
+/* Flushes o->f and checks it: 0, or the errno of its first failed write
+ * (with err naming the file). */
+int outfile_flush(outfile *o, vbix_error *err);
+
 /* Flushes, checks every earlier write (ferror), closes and renames the
  * temporary over the target. Returns 0, or on failure removes the temporary
  * and returns the errno (> 0; EPIPE for a closed pipe) with err naming the

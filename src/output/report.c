@@ -13,6 +13,25 @@ void report_number(FILE *f, double v)
 		fputs("null", f);
 }
 
+void report_number_full(FILE *f, double v)
+{
+	if (isfinite(v))
+		fprintf(f, "%.17g", v);
+	else if (isnan(v))
+		fputs(signbit(v) ? "\"-nan\"" : "null", f);
+	else
+		fputs(v > 0 ? "\"inf\"" : "\"-inf\"", f);
+}
+
+/* A number as people read it (%.10g) or, when full, as shard files keep it. */
+static void number(FILE *f, double v, int full)
+{
+	if (full)
+		report_number_full(f, v);
+	else
+		report_number(f, v);
+}
+
 static void json_string(FILE *f, const char *s)
 {
 	fputc('"', f);
@@ -27,24 +46,30 @@ static void json_string(FILE *f, const char *s)
 	fputc('"', f);
 }
 
-static void key_number(FILE *f, const char *key, double v, int comma)
+static void key_number(FILE *f, const char *key, double v, int comma, int full)
 {
 	fprintf(f, "%s\"%s\": ", comma ? ", " : "", key);
-	report_number(f, v);
+	number(f, v, full);
+}
+
+static void peaks_json(FILE *f, const vbix_peaks *p, int full)
+{
+	fputc('{', f);
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		key_number(f, vbix_schema_peaks.fields[i].name, p->v[i], i, full);
+	fputc('}', f);
 }
 
 void report_peaks_json(FILE *f, const vbix_peaks *p)
 {
-	fputc('{', f);
-	for (int i = 0; i < VBIX_NPEAK; i++)
-		key_number(f, vbix_schema_peaks.fields[i].name, p->v[i], i);
-	fputc('}', f);
+	peaks_json(f, p, 0);
 }
 
 /* The fields of schema s in record rec as JSON members, each preceded by
  * sep (the first by nothing); ntmd is the record's TMD count for PER_TMD
- * (ARRAY counts come from the record, vbix_field_count). */
-static void schema_members(FILE *f, const vbix_schema *s, const void *rec, int ntmd, const char *sep)
+ * (ARRAY counts come from the record, vbix_field_count); full: numbers as
+ * report_number_full. */
+static void schema_members_as(FILE *f, const vbix_schema *s, const void *rec, int ntmd, const char *sep, int full)
 {
 	int first = 1;
 	for (int i = 0; i < s->nfields; i++) {
@@ -67,7 +92,7 @@ static void schema_members(FILE *f, const vbix_schema *s, const void *rec, int n
 			json_string(f, vbix_field_text(fl, rec));
 			break;
 		case VBIX_FIELD_PEAKS:
-			report_peaks_json(f, (const vbix_peaks *)(const void *)a);
+			peaks_json(f, (const vbix_peaks *)(const void *)a, full);
 			break;
 		case VBIX_FIELD_PER_TMD:
 		case VBIX_FIELD_ARRAY:
@@ -75,14 +100,19 @@ static void schema_members(FILE *f, const vbix_schema *s, const void *rec, int n
 			for (int t = 0; t < count; t++) {
 				if (t)
 					fputs(", ", f);
-				report_number(f, a[t]);
+				number(f, a[t], full);
 			}
 			fputc(']', f);
 			break;
 		default:
-			report_number(f, vbix_field_number(fl, rec));
+			number(f, vbix_field_number(fl, rec), full);
 		}
 	}
+}
+
+static void schema_members(FILE *f, const vbix_schema *s, const void *rec, int ntmd, const char *sep)
+{
+	schema_members_as(f, s, rec, ntmd, sep, 0);
 }
 
 /* {"name": "unit", ...} of a schema; PEAKS fields give each peak's unit. */
@@ -156,7 +186,9 @@ int report_tmd_json(FILE *f, const vbix_model *m)
 	return ferror(f) ? -1 : 0;
 }
 
-static void model_object(FILE *f, const vbix_params *p)
+/* Every parameter of p, a member per line, or with full on one line at
+ * full precision. */
+static void model_object_as(FILE *f, const vbix_params *p, int full)
 {
 	size_t n;
 	const vbix_param_info *reg = vbix_registry(&n);
@@ -166,7 +198,7 @@ static void model_object(FILE *f, const vbix_params *p)
 		double v;
 		vbix_param_format(p, reg[i].key, buf, sizeof buf);
 		vbix_param_get(p, reg[i].key, &v, NULL);
-		fprintf(f, "%s", i ? ",\n  " : "\n  ");
+		fprintf(f, "%s", full ? (i ? ", " : "") : i ? ",\n  " : "\n  ");
 		json_string(f, reg[i].key);
 		fputs(": ", f);
 		int is_text = reg[i].type == VBIX_PT_ENUM || reg[i].type == VBIX_PT_STRING ||
@@ -176,34 +208,55 @@ static void model_object(FILE *f, const vbix_params *p)
 		else if (is_text)
 			json_string(f, buf);
 		else
-			report_number(f, v);
+			number(f, v, full);
 	}
 	fputc('}', f);
 }
 
-static void case_object(FILE *f, const vbix_case_result *c)
+static void model_object(FILE *f, const vbix_params *p)
+{
+	model_object_as(f, p, 0);
+}
+
+void report_params_full(FILE *f, const vbix_params *p)
+{
+	model_object_as(f, p, 1);
+}
+
+static void case_object(FILE *f, const vbix_case_result *c, int full)
 {
 	fputc('{', f);
-	schema_members(f, &vbix_schema_case, c, c->ntmd, ",\n    ");
+	schema_members_as(f, &vbix_schema_case, c, c->ntmd, full ? ", " : ",\n    ", full);
 	fputc('}', f);
 }
 
-static void cases_and_control(FILE *f, const vbix_run_result *r)
+/* The cases of r and its control %; with full on one line at full precision. */
+static void cases_and_control_as(FILE *f, const vbix_run_result *r, int full)
 {
 	fputs("{\"no_tmd\": ", f);
-	case_object(f, &r->no_tmd);
+	case_object(f, &r->no_tmd, full);
 	if (r->has_tmd) {
-		fputs(",\n   \"tmd\": ", f);
-		case_object(f, &r->tmd);
+		fputs(full ? ", \"tmd\": " : ",\n   \"tmd\": ", f);
+		case_object(f, &r->tmd, full);
 	}
-	fputs("},\n \"control_pct\": ", f);
+	fputs(full ? "}, \"control_pct\": " : "},\n \"control_pct\": ", f);
 	if (r->has_tmd) {
 		fputc('{', f);
-		schema_members(f, &vbix_schema_control, r, 0, ",\n    ");
+		schema_members_as(f, &vbix_schema_control, r, 0, full ? ", " : ",\n    ", full);
 		fputc('}', f);
 	} else {
 		fputs("null", f);
 	}
+}
+
+static void cases_and_control(FILE *f, const vbix_run_result *r)
+{
+	cases_and_control_as(f, r, 0);
+}
+
+void report_cases_full(FILE *f, const vbix_run_result *r)
+{
+	cases_and_control_as(f, r, 1);
 }
 
 static void normalised(FILE *f, const vbix_peaks *p, const vbix_peaks *ref)

@@ -37,4 +37,18 @@ void report_axis_value(FILE *f, const vbix_sweep_axis *a, double v);
 /* Prints a double as JSON (null for non-finite values), %.10g. */
 void report_number(FILE *f, double v);
 
+/* For files read back (sweep shards, sweep_jsonl.h): every double so that
+ * strtod gives it back bit for bit and report_number / the CSV writer print
+ * it as they would the original. */
+/* A double as %.17g; NaN is null ("-nan" with its sign bit set: the CSV
+ * writer prints that sign), infinities "inf" and "-inf" (strings). */
+void report_number_full(FILE *f, double v);
+/* Every parameter of p as report_sweep_json's "base", on one line, numbers
+ * as report_number_full. */
+void report_params_full(FILE *f, const vbix_params *p);
+/* A sweep row's `"cases": ...` value and its control % as report_sweep_json
+ * writes them after the axis values: {"no_tmd": {..}, "tmd": {..}},
+ * "control_pct": {..} (or null), on one line, numbers as report_number_full. */
+void report_cases_full(FILE *f, const vbix_run_result *r);
+
 #endif
