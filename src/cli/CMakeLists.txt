@@ -5,6 +5,7 @@ add_library(vbix_cli STATIC
   cli_modes.c
   cli_run.c
   cli_sweep.c
+  cli_merge.c
   cli_stats.c
   cli_params.c
   cli_plot.c

@@ -1,8 +1,8 @@
 /* The command line front-end: shared option handling and the subcommands.
  * Each cmd_* takes the arguments after the subcommand name and returns a
  * process exit code (see enum vbix_exit). One file per command family:
- * cli_modes.c (modes, tune), cli_run.c, cli_sweep.c, cli_stats.c, cli_params.c,
- * cli_plot.c, cli_script.c; cli.c holds what they share. */
+ * cli_modes.c (modes, tune), cli_run.c, cli_sweep.c, cli_merge.c, cli_stats.c,
+ * cli_params.c, cli_plot.c, cli_script.c; cli.c holds what they share. */
 #ifndef VBIX_CLI_H
 #define VBIX_CLI_H
 
@@ -125,6 +125,7 @@ int cmd_stats(int argc, char **argv);  /* cli_stats.c */
 int cmd_params(int argc, char **argv); /* cli_params.c */
 int cmd_plot(int argc, char **argv);   /* cli_plot.c */
 int cmd_script(int argc, char **argv); /* cli_script.c */
+int cmd_merge(int argc, char **argv);  /* cli_merge.c */
 
 /* Reduces sweep rows over the axis `over` (NULL = road.seed) and writes the
  * statistics to path (CSV, or JSON when json) for command cmd; reports
@@ -132,6 +133,14 @@ int cmd_script(int argc, char **argv); /* cli_script.c */
  * writing the statistics of the others). cli_stats.c. */
 int cli_stats_write(const char *cmd, const char *path, int json, const vbix_sweep_axis *axes, int naxes,
 		    const char *over, const vbix_sweep_row *rows, size_t nrows);
+
+/* Writes a sweep's rows as `vbix sweep` does for command cmd: CSV to csv
+ * (NULL: standard output), or JSON to standard output when json and not
+ * csv, or with stats their statistics over `over` (cli_stats_write); then
+ * reports failed points (exit 2). cli_sweep.c. */
+int cli_sweep_output(const char *cmd, const vbix_params *base, const vbix_sweep_axis *axes, int naxes,
+		     const vbix_sweep_row *rows, size_t nrows, const char *csv, int json, int stats,
+		     const char *over);
 
 /* Prints the top-level help to f. */
 void cli_usage(FILE *f);
