@@ -4,3 +4,4 @@ add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/outputs.sh $<TA
 add_test(NAME cli_writes COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/writes.sh $<TARGET_FILE:vbix>)
 add_test(NAME cli_road COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/road.sh $<TARGET_FILE:vbix>)
 add_test(NAME cli_stats COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/stats.sh $<TARGET_FILE:vbix>)
+add_test(NAME cli_shards COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/shards.sh $<TARGET_FILE:vbix>)
