@@ -5,7 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(cmake gcc make pkg-config libncurses-dev liblua5.4-dev gnuplot-nox tmux locales)
+# slurmctld slurmd slurm-client munge: the test that runs a real single-node
+# Slurm (tests/slurm/); parallel: the GNU parallel shard test (tests/cli/shards.sh)
+packages=(cmake gcc make pkg-config libncurses-dev liblua5.4-dev gnuplot-nox tmux locales
+	slurmctld slurmd slurm-client munge parallel)
 missing=()
 for p in "${packages[@]}"; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

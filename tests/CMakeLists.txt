@@ -13,7 +13,7 @@ foreach(src ${VBIX_UNIT_TESTS})
 endforeach()
 
 # Front-end suites add themselves here.
-foreach(part cli lua tui)
+foreach(part cli lua tui slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/tests.cmake)
   endif()
