@@ -7,6 +7,7 @@
 # and after a killed run; Slurm's array variables; GNU parallel; every write
 # checked; bad --shard values.
 . "$(dirname "$0")/lib.sh"
+VBIX=$(realpath "$VBIX") # the test works in $tmp
 cd "$tmp" || exit 1
 
 # a grid with failing points (crack.x = 50 is off the 45 m span), rows
@@ -119,18 +120,22 @@ expect 2 'twice.jsonl:10: grid index 4 again \(first on line 3\)' sweep "${A[@]}
 expect 1 'resume -: give a FILE' sweep "${A[@]}" --resume -
 expect 2 'resume /dev/null: not a regular file' sweep "${A[@]}" --resume /dev/null
 
-# a run killed (SIGKILL) while it writes: resume completes it
-K=(--set sim.dt=2e-5 --vary vehicle.v0=20:40:0.5 --vary crack.depth=0,0.1)
-"$VBIX" sweep "${K[@]}" --jobs 1 --shard 1/2 --jsonl killed.jsonl 2>/dev/null &
+# a run killed (SIGKILL) while it works, once it has written two rows:
+# resume completes it
+K=(--set sim.dt=5e-5 --vary vehicle.v0=20:31:1)
+"$VBIX" sweep "${K[@]}" --jobs 1 --jsonl killed.jsonl 2>/dev/null &
 pid=$!
-sleep 0.6
+for _ in $(seq 3000); do
+	[ "$(wc -l <killed.jsonl 2>/dev/null)" -ge 3 ] 2>/dev/null && break
+	sleep 0.01
+done
 kill -KILL $pid 2>/dev/null
 wait $pid 2>/dev/null
-echo "  (killed after $(($(wc -l <killed.jsonl) - 1)) of 41 rows)"
-"$VBIX" sweep "${K[@]}" --jobs 2 --shard 1/2 --resume killed.jsonl 2>/dev/null
+done_rows=$(($(wc -l <killed.jsonl) - 1))
+ok "killed with rows still to run ($done_rows of 12 written)" test "$done_rows" -ge 2 -a "$done_rows" -lt 12
+"$VBIX" sweep "${K[@]}" --jobs 2 --resume killed.jsonl 2>/dev/null
 ok "killed and resumed: exit 0" test $? -eq 0
-"$VBIX" sweep "${K[@]}" --shard 0/2 --jsonl k0.jsonl
-"$VBIX" merge k0.jsonl killed.jsonl --csv killed.csv
+"$VBIX" merge killed.jsonl --csv killed.csv
 "$VBIX" sweep "${K[@]}" --csv direct-k.csv
 ok "killed, resumed and merged = the direct sweep" cmp direct-k.csv killed.csv
 
