@@ -18,7 +18,7 @@ const vbix_param_info *tui_front_param(int i)
 }
 
 static void swap_in(tui_app *a, vbix_model *m, const vbix_run_result *r, vbix_history *hn, vbix_history *ht,
-		    int serial, double ms)
+		    int serial, double ms, double done_at)
 {
 	vbix_model_free(a->model);
 	if (a->hist_lent && !a->lent_replaced) {
@@ -36,6 +36,7 @@ static void swap_in(tui_app *a, vbix_model *m, const vbix_run_result *r, vbix_hi
 	a->hist_tmd = *ht;
 	a->res_serial = serial;
 	a->recompute_ms = ms;
+	a->res_done_at = done_at;
 }
 
 /* Runs m (both cases with histories); 0 or an error. */
@@ -94,6 +95,7 @@ static int recompute(tui_app *a, const vbix_params *p, vbix_error *err)
 	vbix_model *m = NULL;
 	if (vbix_model_new(p, &m, err))
 		return err->code;
+	a->build_ms = tui_now_ms() - t0;
 	const vbix_kinematics *k = vbix_model_kinematics(m);
 	double steps = k->t_total / vbix_model_dt(m);
 	int serial = a->serial + 1;
@@ -113,7 +115,8 @@ static int recompute(tui_app *a, const vbix_params *p, vbix_error *err)
 			vbix_model_free(m);
 			return err->code;
 		}
-		swap_in(a, m, &r, &hn, &ht, serial, tui_now_ms() - t0);
+		double t1 = tui_now_ms();
+		swap_in(a, m, &r, &hn, &ht, serial, t1 - t0, t1);
 	}
 	a->params = *p;
 	a->serial = serial;
@@ -140,7 +143,7 @@ static int poll_run(tui_app *a, int *failed, vbix_error *err)
 		*err = j->w.err;
 		vbix_model_free(j->model);
 	} else {
-		swap_in(a, j->model, &j->res, &j->hist_no, &j->hist_tmd, j->serial, j->w.ms);
+		swap_in(a, j->model, &j->res, &j->hist_no, &j->hist_tmd, j->serial, j->w.ms, j->w.t_end);
 		swapped = 1;
 	}
 	j->model = NULL;
@@ -365,6 +368,7 @@ static void poll_seeds(tui_app *a)
 		a->seed_p95 = j->p95;
 		a->seed_n = j->n;
 		a->seed_nfailed = j->nfailed;
+		a->seed_ms = j->w.ms;
 		if (a->nseed_lat < TUI_SEED_LAT) {
 			a->seed_work[a->nseed_lat] = j->w.ms;
 			a->seed_lat[a->nseed_lat++] = tui_now_ms() - j->started;

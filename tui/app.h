@@ -50,6 +50,8 @@ typedef struct {
 	vbix_history hist_no, hist_tmd;
 	int res_serial;
 	double recompute_ms;
+	double res_done_at; /* tui_now_ms when res was computed (a worker's end) */
+	double build_ms;    /* vbix_model_new's time in the last accepted change */
 	tui_runjob run; /* the background run, if any */
 	/* histories lent to a CSV export: a new run does not free them but
 	 * keeps them here until they are given back */
@@ -78,6 +80,7 @@ typedef struct {
 	size_t seed_n, seed_nfailed;
 	int seed_failed;
 	char seed_err[200];
+	double seed_ms;                 /* the worker's time of the seed average taken */
 	double changed_at;              /* tui_now_ms of the last accepted change */
 	double seed_lat[TUI_SEED_LAT];  /* ms from a change to its seed average taken */
 	double seed_work[TUI_SEED_LAT]; /* ms the worker computed it */

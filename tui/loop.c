@@ -1,6 +1,7 @@
 /* The explorer's one loop: poll the workers, redraw the plot when asked,
  * draw, read a key with a timeout, act. */
 #include <curses.h>
+#include <string.h>
 
 #include "ui.h"
 
@@ -11,8 +12,14 @@ static int poll_workers(tui_ui *u)
 	int failed = 0, rc = 0;
 	vbix_error perr;
 	int was_busy = tui_app_busy(u->app);
+	int res_serial = u->app->res_serial;
 	if (tui_app_poll(u->app, &failed, &perr))
 		rc |= UI_REDRAW;
+	if (u->trace.f && u->app->res_serial != res_serial) {
+		double now = tui_now_ms();
+		tui_trace_event(&u->trace, now, "run", u->app->res_serial, "worker_ms=%.3f late_ms=%.3f",
+				u->app->recompute_ms, now - u->app->res_done_at);
+	}
 	if (failed)
 		ui_say(u, UI_MSG_ERROR, "the run failed: %s", perr.msg);
 	else if (was_busy && !tui_app_busy(u->app) && u->msg_kind != UI_MSG_ERROR)
@@ -23,12 +30,46 @@ static int poll_workers(tui_ui *u)
 	return rc;
 }
 
+/* The trace's frame events, after a refresh: the first frame that shows a
+ * case's numbers, its plot, its seed average. */
+static void trace_frame(tui_ui *u)
+{
+	tui_trace *t = &u->trace;
+	tui_app *a = u->app;
+	double now = tui_now_ms();
+	int shown = a->model && !u->lay.too_small && u->lay.pane[TUI_PANE_RESULTS].h > 0;
+	if (shown && a->res_serial != t->numbers) {
+		t->numbers = a->res_serial;
+		tui_trace_event(t, now, "numbers", a->res_serial, "run_ms=%.3f", a->recompute_ms);
+	}
+	if (!u->plot_busy && u->plot_serial >= 0 && u->plot_serial != t->plot) {
+		t->plot = u->plot_serial;
+		if (a->view == TUI_VIEW_MOMENT_ENV || a->view == TUI_VIEW_SHEAR_ENV)
+			tui_trace_event(t, now, "envelope", u->plot_serial, "worker_ms=%.3f", a->envjob.w.ms);
+		else
+			tui_trace_event(t, now, a->view == PLOT_VIEW_TIME ? "plot" : "sweep", u->plot_serial,
+					"view=%d", a->view);
+	}
+	if (shown && tui_app_seeds_ready(a) && a->seed_serial != t->seeds) {
+		t->seeds = a->seed_serial;
+		tui_trace_event(t, now, "seeds", a->seed_serial, "n=%d worker_ms=%.3f", a->seed_nseeds, a->seed_ms);
+	}
+}
+
+/* Draws the screen and sends it to the terminal. */
+static void frame(tui_ui *u)
+{
+	ui_draw(u);
+	refresh();
+	if (u->trace.f)
+		trace_frame(u);
+}
+
 static void draw(tui_ui *u, double key_t0)
 {
 	if (u->plot_dirty && key_t0 > 0 && u->plot_text) {
 		/* show the new numbers before waiting for the plot */
-		ui_draw(u);
-		refresh();
+		frame(u);
 		if (u->nnum < UI_MAX_LAT)
 			u->num_lat[u->nnum++] = tui_now_ms() - key_t0;
 	}
@@ -38,8 +79,7 @@ static void draw(tui_ui *u, double key_t0)
 		if (u->nplot < UI_MAX_LAT && !u->plot_busy)
 			u->plot_lat[u->nplot++] = tui_now_ms() - t0;
 	}
-	ui_draw(u);
-	refresh();
+	frame(u);
 	if (key_t0 > 0) {
 		u->last_lat = tui_now_ms() - key_t0;
 		if (u->nlat < UI_MAX_LAT)
@@ -47,14 +87,30 @@ static void draw(tui_ui *u, double key_t0)
 	}
 }
 
-/* Handles a key and the keys typed before the next frame (key repeat);
- * returns 1 to quit. */
-static int keys(tui_ui *u, int ch)
+/* The trace's key events: a key read at t_read that changed the case, and
+ * when its handling returned (the model built, a short run computed). */
+static void trace_key(tui_ui *u, int ch, double t_read)
+{
+	tui_app *a = u->app;
+	char what[48];
+	snprintf(what, sizeof what, "%.*s", (int)strcspn(u->msg, " "), u->msg);
+	int bg = tui_app_busy(a);
+	tui_trace_event(&u->trace, t_read, "key", a->serial, "ch=%d", ch);
+	tui_trace_event(&u->trace, tui_now_ms(), "accepted", a->serial, "bg=%d build_ms=%.3f run_ms=%.3f what=%s",
+			bg, a->build_ms, bg ? 0.0 : a->recompute_ms, what[0] ? what : "-");
+}
+
+/* Handles a key read at t_read and the keys typed before the next frame
+ * (key repeat); returns 1 to quit. */
+static int keys(tui_ui *u, int ch, double t_read)
 {
 	if (u->msg_kind == UI_MSG_ERROR || !u->input)
 		u->msg[0] = '\0';
 	for (int n = 0; n < 64; n++) {
+		int serial = u->app->serial;
 		int rc = ui_handle_key(u, ch);
+		if (u->trace.f && u->app->serial != serial)
+			trace_key(u, ch, t_read);
 		if (rc & UI_REDRAW)
 			u->plot_dirty = 1;
 		if (rc & UI_QUIT)
@@ -62,6 +118,7 @@ static int keys(tui_ui *u, int ch)
 		timeout(0);
 		if ((ch = getch()) == ERR)
 			break;
+		t_read = tui_now_ms();
 	}
 	return 0;
 }
@@ -72,7 +129,9 @@ int ui_run_loop(tui_ui *u, long max_frames)
 	long frames = 0;
 	double key_t0 = 0;
 	u->plot_dirty = 1;
+	u->plot_serial = -1;
 	ui_relayout(u);
+	tui_trace_start(&u->trace, tui_now_ms(), u->app->serial, u->cols, u->lines, u->app->preset);
 	for (;;) {
 		if (screen_pending_signal())
 			return 0;
@@ -90,7 +149,7 @@ int ui_run_loop(tui_ui *u, long max_frames)
 		if (ch == ERR)
 			continue;
 		key_t0 = tui_now_ms();
-		if (keys(u, ch))
+		if (keys(u, ch, key_t0))
 			return 0;
 	}
 }

@@ -124,8 +124,9 @@ int cmd_tui(int argc, char **argv)
 	u->zoom = -1;
 	u->debug_timing = debug_timing;
 	char msg[256];
-	if (screen_begin(&so, &u->caps, msg, sizeof msg)) {
+	if (tui_trace_open(&u->trace, msg, sizeof msg) || screen_begin(&so, &u->caps, msg, sizeof msg)) {
 		fprintf(stderr, "vbix tui: %s\n", msg);
+		tui_trace_close(&u->trace, tui_now_ms());
 		tui_app_free(app);
 		free(app);
 		free(u);
@@ -138,6 +139,7 @@ int cmd_tui(int argc, char **argv)
 	ui_run_loop(u, max_frames);
 	int sig = screen_pending_signal();
 	screen_end();
+	tui_trace_close(&u->trace, tui_now_ms());
 	tui_scenario_free(&u->scen);
 	tui_csv_cancel(&u->csv);
 	tui_app_give_back(app);

@@ -42,6 +42,7 @@ void ui_update_plot(tui_ui *u)
 	const tui_rect *r = &u->lay.pane[TUI_PANE_PLOT];
 	u->plot_dirty = 0;
 	u->plot_busy = 0;
+	u->plot_serial = -1;
 	free(u->plot_text);
 	u->plot_text = NULL;
 	tui_app *a = u->app;
@@ -87,6 +88,8 @@ void ui_update_plot(tui_ui *u)
 		u->plot_text = strdup(buf);
 		return;
 	}
+	/* a time plot shows the results' histories, the other views the case's */
+	u->plot_serial = a->view == PLOT_VIEW_TIME ? a->res_serial : a->serial;
 	if (rc < 0) {
 		snprintf(buf, sizeof buf, "\n\n  %s\n", why);
 		u->plot_text = strdup(buf);

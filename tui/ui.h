@@ -12,6 +12,7 @@
 #include "layout.h"
 #include "tui_scenario.h"
 #include "screen.h"
+#include "trace.h"
 
 enum ui_overlay { UI_NONE, UI_HELP, UI_PRESETS, UI_SCENARIOS };
 enum ui_msg { UI_MSG_INFO, UI_MSG_ERROR };
@@ -73,6 +74,7 @@ typedef struct {
 	char plot_title[320];
 	int plot_dirty;
 	int plot_busy; /* a sweep is computing */
+	int plot_serial; /* the case plot_text is for (-1: none, a progress note) */
 	/* timing */
 	int debug_timing;
 	double lat[UI_MAX_LAT];
@@ -82,6 +84,7 @@ typedef struct {
 	int nnum;
 	double plot_lat[UI_MAX_LAT]; /* time of each plot render */
 	int nplot;
+	tui_trace trace; /* VBIX_TUI_TRACE; trace.f NULL when off */
 } tui_ui;
 
 /* What a key handler did: UI_PASS (not its key: the next handler gets

@@ -17,7 +17,8 @@ static void *worker_main(void *arg)
 	tui_worker *w = arg;
 	double t0 = tui_now_ms();
 	w->rc = w->fn(w, w->ctx);
-	w->ms = tui_now_ms() - t0;
+	w->t_end = tui_now_ms();
+	w->ms = w->t_end - t0;
 	atomic_store(&w->finished, 1);
 	return NULL;
 }
@@ -31,6 +32,7 @@ int tui_worker_start(tui_worker *w, tui_worker_fn fn, void *ctx, const char *wha
 	w->ctx = ctx;
 	w->rc = 0;
 	w->ms = 0;
+	w->t_end = 0;
 	vbix_error_clear(&w->err);
 	atomic_store(&w->finished, 0);
 	atomic_store(&w->cancel, 0);

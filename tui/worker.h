@@ -27,6 +27,7 @@ struct tui_worker {
 	int rc;         /* fn's return */
 	vbix_error err; /* why, when rc != 0 */
 	double ms;      /* wall time of fn, ms */
+	double t_end;   /* tui_now_ms when fn returned */
 };
 
 /* Monotonic time in milliseconds (for durations only). */
