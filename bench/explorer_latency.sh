@@ -182,9 +182,9 @@ FNR == 1 && FILENAME != sentfile { insent = 0 }
 insent { sent[++nsent] = $1 * 1000; next }
 $2 == "start" { offset = field("realtime_ms") - $1; preset = substr($0, index($0, "preset=") + 7) }
 $2 == "key" { nk++; kt[nk] = $1; ks[nk] = $3 }
-$2 == "accepted" { at[$3] = $1; bg[$3] = field("bg"); build[$3] = field("build_ms") }
+$2 == "accepted" { at[$3] = $1; bg[$3] = field("bg"); build[$3] = field("build_ms"); what[$3] = field("what"); acpu[$3] = field("cpu_ms") }
 $2 == "run" { runat[$3] = $1; late[$3] = field("late_ms") }
-$2 == "numbers" { nn++; nt[nn] = $1; ns[nn] = $3 }
+$2 == "numbers" { nn++; nt[nn] = $1; ns[nn] = $3; ndraw[$3] = field("draw_ms"); nref[$3] = field("refresh_ms"); fcpu[$3] = field("frame_cpu_ms") }
 $2 == plotev { np++; pt[np] = $1; ps[np] = $3 }
 $2 == "seeds" { nsd++; sdt[nsd] = $1; sds[nsd] = $3; sdw[nsd] = field("worker_ms") }
 function first(t, s, cnt, after, serial,   i) { # the first event of case >= serial after the key
@@ -198,10 +198,16 @@ END {
 		if (!i) { lost++; continue }
 		if (ns[i] > s) superseded++
 		add("num", nt[i] - kt[k])
+		if (what[s] != "") { add("num:" what[s], nt[i] - kt[k]); params[what[s]] = 1 }
 		if (s in at) {
 			add("acc", at[s] - kt[k])
 			if (build[s] != "") add("build", build[s])
-			if (bg[s] == 0) add("draw", nt[i] - at[s])
+			if (acpu[s] != "") add("acpu", acpu[s])
+			if (bg[s] == 0) {
+				add("draw", nt[i] - at[s])
+				if (ndraw[ns[i]] != "") { add("uidraw", ndraw[ns[i]]); add("refresh", nref[ns[i]]) }
+				if (fcpu[ns[i]] != "") add("fcpu", fcpu[ns[i]])
+			}
 			else { bgn++; if (s in runat) { add("bgrun", runat[s] - at[s]); add("late", late[s]) } }
 		}
 		if (k <= nsent) add("sent", kt[k] - (sent[k] - offset))
@@ -217,13 +223,18 @@ END {
 	row("key read -> new numbers on screen", "num")
 	row("  key read -> handled (model + run, UI thread)", "acc")
 	row("    of which vbix_model_new (modes)", "build")
+	row("    its CPU time (the rest: waiting for a core)", "acpu")
 	row("  handled -> numbers refreshed (drawing)", "draw")
+	row("      of which ui_draw", "uidraw")
+	row("      of which refresh (curses to the terminal)", "refresh")
+	row("      the frame'"'"'s CPU time", "fcpu")
 	row("  handled -> background run taken", "bgrun")
 	row("    worker done -> taken (loop poll)", "late")
 	row("key read -> " plotev " on screen (after the numbers)", "plot")
 	row("key read -> seed average on screen", "seeds")
 	row("  seed average on its worker", "seedw")
 	row("tmux send-keys -> key read (outside vbix)", "sent")
+	for (w in params) row("key read -> new numbers, " w, "num:" w)
 	if (bgn) printf "  %d of the runs went to the background worker\n", bgn
 	if (superseded) printf "  %d cases were superseded before drawn (counted to the newer numbers)\n", superseded
 	if (lost) printf "  %d key presses never showed numbers\n", lost

@@ -32,7 +32,7 @@ static int poll_workers(tui_ui *u)
 
 /* The trace's frame events, after a refresh: the first frame that shows a
  * case's numbers, its plot, its seed average. */
-static void trace_frame(tui_ui *u)
+static void trace_frame(tui_ui *u, double draw_ms, double refresh_ms, double cpu_ms)
 {
 	tui_trace *t = &u->trace;
 	tui_app *a = u->app;
@@ -40,7 +40,9 @@ static void trace_frame(tui_ui *u)
 	int shown = a->model && !u->lay.too_small && u->lay.pane[TUI_PANE_RESULTS].h > 0;
 	if (shown && a->res_serial != t->numbers) {
 		t->numbers = a->res_serial;
-		tui_trace_event(t, now, "numbers", a->res_serial, "run_ms=%.3f", a->recompute_ms);
+		tui_trace_event(t, now, "numbers", a->res_serial,
+				"run_ms=%.3f draw_ms=%.3f refresh_ms=%.3f frame_cpu_ms=%.3f", a->recompute_ms, draw_ms,
+				refresh_ms, cpu_ms);
 	}
 	if (!u->plot_busy && u->plot_serial >= 0 && u->plot_serial != t->plot) {
 		t->plot = u->plot_serial;
@@ -59,10 +61,15 @@ static void trace_frame(tui_ui *u)
 /* Draws the screen and sends it to the terminal. */
 static void frame(tui_ui *u)
 {
+	double t0 = 0, t1 = 0, c0 = 0;
+	if (u->trace.f)
+		t0 = tui_now_ms(), c0 = tui_trace_cpu_ms();
 	ui_draw(u);
+	if (u->trace.f)
+		t1 = tui_now_ms();
 	refresh();
 	if (u->trace.f)
-		trace_frame(u);
+		trace_frame(u, t1 - t0, tui_now_ms() - t1, tui_trace_cpu_ms() - c0);
 }
 
 static void draw(tui_ui *u, double key_t0)
@@ -89,15 +96,17 @@ static void draw(tui_ui *u, double key_t0)
 
 /* The trace's key events: a key read at t_read that changed the case, and
  * when its handling returned (the model built, a short run computed). */
-static void trace_key(tui_ui *u, int ch, double t_read)
+static void trace_key(tui_ui *u, int ch, double t_read, double cpu0)
 {
+	double cpu = tui_trace_cpu_ms() - cpu0;
 	tui_app *a = u->app;
 	char what[48];
 	snprintf(what, sizeof what, "%.*s", (int)strcspn(u->msg, " "), u->msg);
 	int bg = tui_app_busy(a);
 	tui_trace_event(&u->trace, t_read, "key", a->serial, "ch=%d", ch);
-	tui_trace_event(&u->trace, tui_now_ms(), "accepted", a->serial, "bg=%d build_ms=%.3f run_ms=%.3f what=%s",
-			bg, a->build_ms, bg ? 0.0 : a->recompute_ms, what[0] ? what : "-");
+	tui_trace_event(&u->trace, tui_now_ms(), "accepted", a->serial,
+			"bg=%d build_ms=%.3f run_ms=%.3f cpu_ms=%.3f what=%s", bg, a->build_ms,
+			bg ? 0.0 : a->recompute_ms, cpu, what[0] ? what : "-");
 }
 
 /* Handles a key read at t_read and the keys typed before the next frame
@@ -108,9 +117,10 @@ static int keys(tui_ui *u, int ch, double t_read)
 		u->msg[0] = '\0';
 	for (int n = 0; n < 64; n++) {
 		int serial = u->app->serial;
+		double cpu0 = u->trace.f ? tui_trace_cpu_ms() : 0;
 		int rc = ui_handle_key(u, ch);
 		if (u->trace.f && u->app->serial != serial)
-			trace_key(u, ch, t_read);
+			trace_key(u, ch, t_read, cpu0);
 		if (rc & UI_REDRAW)
 			u->plot_dirty = 1;
 		if (rc & UI_QUIT)

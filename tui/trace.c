@@ -47,6 +47,14 @@ void tui_trace_event(tui_trace *t, double ms, const char *event, int serial, con
 	fprintf(t->f, "%s\n", line);
 }
 
+/* The thread's CPU time (see trace.h). */
+double tui_trace_cpu_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
 /* The start event (see trace.h). */
 void tui_trace_start(tui_trace *t, double ms, int serial, int cols, int lines, const char *preset)
 {

@@ -11,11 +11,14 @@
  *   key       a key read (getch returned) that changed the case; ch: its code
  *   accepted  that key handled: the model built (build_ms) and, unless bg=1
  *             (the run went to a worker), the run computed on the UI thread
- *             (run_ms: model and run); what: the parameter
+ *             (run_ms: model and run); cpu_ms: the UI thread's CPU time in
+ *             it; what: the parameter
  *   run       a background run's results taken by the loop; worker_ms,
  *             late_ms (since the worker finished)
  *   numbers   the frame that first shows the case's results (the peaks
- *             without and with the TMD, control %) refreshed to the terminal
+ *             without and with the TMD, control %) refreshed to the terminal;
+ *             draw_ms, refresh_ms: that frame's ui_draw and curses refresh,
+ *             frame_cpu_ms: the UI thread's CPU time in both
  *   plot, envelope, sweep
  *             the first frame with the plot pane drawn for the case (time
  *             plot, envelope view, sweep view; envelope: worker_ms)
@@ -37,6 +40,10 @@ typedef struct {
 /* Opens the trace named by VBIX_TUI_TRACE (nothing when it is unset or
  * empty). Returns 0, or -1 with a message. */
 int tui_trace_open(tui_trace *t, char *err, size_t size);
+
+/* The calling thread's CPU time, ms (CLOCK_THREAD_CPUTIME_ID): beside
+ * the wall time it tells the work from the waits for a core. */
+double tui_trace_cpu_ms(void);
 
 /* Writes the start event: the screen's size, the preset and the realtime
  * clock at ms (so a script's own wall-clock stamps can be set beside it). */
