@@ -168,6 +168,15 @@ int screen_begin(const screen_opts *o, screen_caps *caps, char *err, size_t size
 		caps->colors = 1;
 	}
 	caps->ascii = o->ascii;
+	/* ncurses (6.4 here, 6.6 the same) flushes its output after every
+	 * cursor move while the screen has never come back from endwin (its
+	 * _endwin state stays ewInitial, meant for terminfo-level programs):
+	 * a frame went out as dozens of writes of a few bytes, each waking
+	 * the terminal (a median 1.8 ms per frame in tmux at 120x40, see
+	 * bench/explorer_latency.sh). One endwin and refresh, as after a shell
+	 * escape, puts it in its running state: a frame is one write. */
+	endwin();
+	refresh();
 	return 0;
 }
 
