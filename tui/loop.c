@@ -65,6 +65,7 @@ static void frame(tui_ui *u)
 	if (u->trace.f)
 		t0 = tui_now_ms(), c0 = tui_trace_cpu_ms();
 	ui_draw(u);
+	u->drawn_serial = u->app->res_serial;
 	if (u->trace.f)
 		t1 = tui_now_ms();
 	refresh();
@@ -74,10 +75,12 @@ static void frame(tui_ui *u)
 
 static void draw(tui_ui *u, double key_t0)
 {
-	if (u->plot_dirty && key_t0 > 0 && u->plot_text) {
-		/* show the new numbers before waiting for the plot */
+	/* new numbers (a key's, or a background run's just taken) are shown
+	 * before the plot is rendered (gnuplot: tens of ms) */
+	int fresh = u->app->res_serial != u->drawn_serial;
+	if (u->plot_dirty && u->plot_text && (key_t0 > 0 || fresh)) {
 		frame(u);
-		if (u->nnum < UI_MAX_LAT)
+		if (key_t0 > 0 && u->nnum < UI_MAX_LAT)
 			u->num_lat[u->nnum++] = tui_now_ms() - key_t0;
 	}
 	if (u->plot_dirty) {

@@ -75,6 +75,7 @@ typedef struct {
 	int plot_dirty;
 	int plot_busy; /* a sweep is computing */
 	int plot_serial; /* the case plot_text is for (-1: none, a progress note) */
+	int drawn_serial; /* the results (app res_serial) of the last frame drawn */
 	/* timing */
 	int debug_timing;
 	double lat[UI_MAX_LAT];
