@@ -122,9 +122,14 @@ static int keys(tui_ui *u, int ch, double t_read)
 		int serial = u->app->serial;
 		double cpu0 = u->trace.f ? tui_trace_cpu_ms() : 0;
 		int rc = ui_handle_key(u, ch);
-		if (u->trace.f && u->app->serial != serial)
+		int changed = u->app->serial != serial;
+		if (u->trace.f && changed)
 			trace_key(u, ch, t_read, cpu0);
-		if (rc & UI_REDRAW)
+		/* a change whose run went to a worker leaves the time plot as it
+		 * is: rendered now it would be the old results' again, and the loop
+		 * would sit in gnuplot while the new ones wait; they redraw it */
+		if ((rc & UI_REDRAW) &&
+		    !(changed && tui_app_busy(u->app) && u->app->view == PLOT_VIEW_TIME && !u->show_log))
 			u->plot_dirty = 1;
 		if (rc & UI_QUIT)
 			return 1;
