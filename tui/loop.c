@@ -159,10 +159,13 @@ int ui_run_loop(tui_ui *u, long max_frames)
 		key_t0 = 0;
 		if (max_frames > 0 && ++frames >= max_frames)
 			return 0;
-		int busy = u->plot_busy || tui_app_busy(u->app) || tui_app_seeds_busy(u->app) ||
-			   tui_scenario_running(&u->scen) || ui_exporting(u);
-		/* a seed average is shown as soon as it is there */
-		timeout(tui_app_seeds_busy(u->app) ? 5 : busy ? 50 : 250);
+		/* a result the screen waits for (a long run's numbers, the seed
+		 * average, the envelope) is shown within 5 ms of its worker's end;
+		 * the progress of sweeps, scenarios and exports every 50 ms */
+		int awaited = tui_app_busy(u->app) || tui_app_seeds_busy(u->app) ||
+			      tui_worker_running(&u->app->envjob.w);
+		int busy = u->plot_busy || tui_scenario_running(&u->scen) || ui_exporting(u);
+		timeout(awaited ? 5 : busy ? 50 : 250);
 		int ch = getch();
 		if (ch == ERR)
 			continue;
