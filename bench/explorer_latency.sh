@@ -175,7 +175,7 @@ function q(list, p,   h, lo) { # type 7
 function row(label, list) {
 	if (!n[list]) return
 	sort(list)
-	printf "  %-44s %8.2f %8.2f %8.2f %6d\n", label, q(list, 0.5), q(list, 0.9), val[list, n[list]], n[list]
+	printf "  %-52s %8.2f %8.2f %8.2f %6d\n", label, q(list, 0.5), q(list, 0.9), val[list, n[list]], n[list]
 }
 FNR == 1 && FILENAME == sentfile { insent = 1 }
 FNR == 1 && FILENAME != sentfile { insent = 0 }
@@ -185,7 +185,7 @@ $2 == "key" { nk++; kt[nk] = $1; ks[nk] = $3 }
 $2 == "accepted" { at[$3] = $1; bg[$3] = field("bg"); build[$3] = field("build_ms"); what[$3] = field("what"); acpu[$3] = field("cpu_ms") }
 $2 == "run" { runat[$3] = $1; late[$3] = field("late_ms") }
 $2 == "numbers" { nn++; nt[nn] = $1; ns[nn] = $3; ndraw[$3] = field("draw_ms"); nref[$3] = field("refresh_ms"); fcpu[$3] = field("frame_cpu_ms") }
-$2 == plotev { np++; pt[np] = $1; ps[np] = $3 }
+$2 == plotev { np++; pt[np] = $1; ps[np] = $3; pw[np] = field("worker_ms") }
 $2 == "seeds" { nsd++; sdt[nsd] = $1; sds[nsd] = $3; sdw[nsd] = field("worker_ms") }
 function first(t, s, cnt, after, serial,   i) { # the first event of case >= serial after the key
 	for (i = 1; i <= cnt; i++) if (s[i] >= serial && t[i] >= after) return i
@@ -211,7 +211,10 @@ END {
 			else { bgn++; if (s in runat) { add("bgrun", runat[s] - at[s]); add("late", late[s]) } }
 		}
 		if (k <= nsent) add("sent", kt[k] - (sent[k] - offset))
-		if ((j = first(pt, ps, np, kt[k], s))) add("plot", pt[j] - kt[k])
+		if ((j = first(pt, ps, np, kt[k], s))) {
+			add("plot", pt[j] - kt[k])
+			if (pw[j] != "") add("plotw", pw[j])
+		}
 		if ((j = first(sdt, sds, nsd, kt[k], s))) { add("seeds", sdt[j] - kt[k]); add("seedw", sdw[j]) }
 	}
 	printf "vbix explorer latency: %s, preset %s%s, %s, load average %s\n", size, preset,
@@ -219,7 +222,7 @@ END {
 	if (!n["num"]) { print "no key press showed new numbers"; exit 1 }
 	sort("num")
 	printf "key-to-numbers: median %.1f ms, p90 %.1f ms over %d key presses\n", q("num", 0.5), q("num", 0.9), n["num"]
-	printf "  %-44s %8s %8s %8s %6s\n", "ms", "median", "p90", "max", "count"
+	printf "  %-52s %8s %8s %8s %6s\n", "ms", "median", "p90", "max", "count"
 	row("key read -> new numbers on screen", "num")
 	row("  key read -> handled (model + run, UI thread)", "acc")
 	row("    of which vbix_model_new (modes)", "build")
@@ -231,6 +234,7 @@ END {
 	row("  handled -> background run taken", "bgrun")
 	row("    worker done -> taken (loop poll)", "late")
 	row("key read -> " plotev " on screen (after the numbers)", "plot")
+	row("  " plotev " on its worker", "plotw")
 	row("key read -> seed average on screen", "seeds")
 	row("  seed average on its worker", "seedw")
 	row("tmux send-keys -> key read (outside vbix)", "sent")

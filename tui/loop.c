@@ -44,8 +44,9 @@ static void trace_frame(tui_ui *u, double draw_ms, double refresh_ms, double cpu
 				"run_ms=%.3f draw_ms=%.3f refresh_ms=%.3f frame_cpu_ms=%.3f", a->recompute_ms, draw_ms,
 				refresh_ms, cpu_ms);
 	}
-	if (!u->plot_busy && u->plot_serial >= 0 && u->plot_serial != t->plot) {
+	if (!u->plot_busy && u->plot_serial >= 0 && (u->plot_serial != t->plot || a->view != t->plot_view)) {
 		t->plot = u->plot_serial;
+		t->plot_view = a->view;
 		if (a->view == TUI_VIEW_MOMENT_ENV || a->view == TUI_VIEW_SHEAR_ENV)
 			tui_trace_event(t, now, "envelope", u->plot_serial, "worker_ms=%.3f", a->envjob.w.ms);
 		else

@@ -12,7 +12,7 @@
 int tui_trace_open(tui_trace *t, char *err, size_t size)
 {
 	memset(t, 0, sizeof *t);
-	t->numbers = t->plot = t->seeds = -1;
+	t->numbers = t->plot = t->seeds = t->plot_view = -1;
 	const char *path = getenv("VBIX_TUI_TRACE");
 	if (!path || !path[0])
 		return 0;

@@ -21,7 +21,8 @@
  *             frame_cpu_ms: the UI thread's CPU time in both
  *   plot, envelope, sweep
  *             the first frame with the plot pane drawn for the case (time
- *             plot, envelope view, sweep view; envelope: worker_ms)
+ *             plot, envelope view, sweep view; envelope: worker_ms), or
+ *             for the case in a view it had not been drawn in
  *   seeds     the first frame with the case's seed average (n, worker_ms)
  *   end       the explorer is leaving
  * Off (the default) each event site costs a pointer test. */
@@ -35,6 +36,7 @@ typedef struct {
 	FILE *f; /* NULL: off */
 	/* the last case each frame event was written for */
 	int numbers, plot, seeds;
+	int plot_view; /* and the view of that plot */
 } tui_trace;
 
 /* Opens the trace named by VBIX_TUI_TRACE (nothing when it is unset or
