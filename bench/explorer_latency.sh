@@ -12,12 +12,20 @@
 # with its parts, and the later background parts separately.
 #
 #   bench/explorer_latency.sh [-n N] [-p PAUSE_MS] [-b BUILD_DIR] [-s COLSxLINES]
-#                             [--envelope] [--keep TRACE] [-- VBIX_TUI_ARGS...]
+#                             [-i MS] [--rows "0 2 4 1"] [--envelope] [--keep TRACE] [-- VBIX_TUI_ARGS...]
 #
 #   -n N         key presses measured (default 30)
 #   -p PAUSE_MS  pause after the explorer is idle, before the next key (default 300)
+#   -i MS        instead, a key every MS ms whether or not the explorer is idle
+#                (typing): a key that comes while the loop renders a plot
+#                waits to be read, which only the tmux send-keys rows show
+#                (beside their idle figure: tmux's own delivery time)
 #   -b DIR       the build directory holding vbix (default build)
 #   -s WxH       terminal size (default 120x40)
+#   --rows LIST  the front parameters stepped, by row: 0 crack depth, 1 crack
+#                location, 2 speed, 3 acceleration, 4 TMD mass ratio (default
+#                "0 2 4 1"; "0 2 1" with -- --set tmd.mu=0 keeps every case
+#                without a TMD)
 #   --envelope   measure in the moment envelope view (v v v first): the
 #                envelope runs on a worker after each change
 #   --keep FILE  keep the trace in FILE
@@ -31,14 +39,16 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 export LC_ALL=C # EPOCHREALTIME and awk with a '.'
 
-N=30 PAUSE=300 BUILD=build SIZE=120x40 ENVELOPE=0 KEEP=""
+N=30 PAUSE=300 INTERVAL=0 BUILD=build SIZE=120x40 ENVELOPE=0 KEEP="" ROWLIST="0 2 4 1"
 while [ $# -gt 0 ]; do
 	case $1 in
 	-n) N=$2; shift 2 ;;
 	-p) PAUSE=$2; shift 2 ;;
+	-i) INTERVAL=$2; shift 2 ;;
 	-b) BUILD=$2; shift 2 ;;
 	-s) SIZE=$2; shift 2 ;;
 	--envelope) ENVELOPE=1; shift ;;
+	--rows) ROWLIST=$2; shift 2 ;;
 	--keep) KEEP=$2; shift 2 ;;
 	--) shift; break ;;
 	-h | --help) sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
@@ -46,6 +56,11 @@ while [ $# -gt 0 ]; do
 	esac
 done
 ARGS=("$@")
+read -ra ROWS <<<"$ROWLIST"
+for row in "${ROWS[@]}"; do
+	case $row in [0-4]) ;; *) echo "explorer_latency: --rows takes rows 0..4, not '$row'" >&2; exit 2 ;; esac
+done
+[ ${#ROWS[@]} -gt 0 ] || { echo "explorer_latency: --rows is empty" >&2; exit 2; }
 COLS=${SIZE%x*} LINES_=${SIZE#*x}
 VBIX=$(realpath "$BUILD/vbix" 2>/dev/null) || { echo "explorer_latency: no $BUILD/vbix (run ./setup.sh)" >&2; exit 1; }
 command -v tmux >/dev/null || { echo "explorer_latency: needs tmux" >&2; exit 1; }
@@ -109,7 +124,6 @@ SEEDS=0
 grep -q ' seeds ' "$TRACE" && SEEDS=1
 
 # the key plan: front parameter (its row), then + and - on it
-ROWS=(0 2 4 1) NAMES=("crack depth" "speed" "TMD mass ratio" "crack location")
 sel=0 sent=0 serial=$(awk '$2 == "start" { print $3 }' "$TRACE") misses=0
 : >"$SENT"
 while [ "$sent" -lt "$N" ]; do
@@ -120,15 +134,23 @@ while [ "$sent" -lt "$N" ]; do
 		sleep 0.1
 		for key in + -; do
 			[ "$sent" -ge "$N" ] && break
+			if [ "$INTERVAL" -gt 0 ]; then
+				echo "$EPOCHREALTIME $key $row" >>"$SENT"
+				T send-keys -t main "$key"
+				sent=$((sent + 1))
+				sleep "$(awk -v p="$INTERVAL" 'BEGIN { printf "%.3f", p / 1000 }')"
+				continue
+			fi
 			sleep "$(awk -v p="$PAUSE" 'BEGIN { printf "%.3f", p / 1000 }')"
 			nkeys=$(grep -c ' key ' "$TRACE")
-			echo "$EPOCHREALTIME $key ${NAMES[$i]}" >>"$SENT"
+			echo "$EPOCHREALTIME $key $row" >>"$SENT"
 			T send-keys -t main "$key"
 			sent=$((sent + 1))
 			sleep 0.15 # no polling while the explorer answers
 			# the key read and accepted, then idle: its numbers, plot (and seed average)
 			if ! wait_trace "\$2 == \"key\" { n++ } n > $nkeys" 10; then
 				misses=$((misses + 1)) # refused (at a limit): no new case
+				sed -i '$d' "$SENT"
 				continue
 			fi
 			serial=$(awk '$2 == "key" { s = $3 } END { print s }' "$TRACE")
@@ -140,6 +162,13 @@ while [ "$sent" -lt "$N" ]; do
 		done
 	done
 done
+if [ "$INTERVAL" -gt 0 ]; then
+	# every key read, the last case drawn
+	wait_trace "\$2 == \"key\" { n++ } n >= $sent" 20 || die "not every key changed the case (a refusal?)"
+	serial=$(awk '$2 == "key" { s = $3 } END { print s }' "$TRACE")
+	wait_trace "\$2 == \"$PLOT_EV\" && \$3 >= $serial" 20 || die "no $PLOT_EV for case $serial"
+	[ "$SEEDS" = 1 ] && { wait_trace "\$2 == \"seeds\" && \$3 >= $serial" 30 || die "no seed average for case $serial"; }
+fi
 T send-keys -t main q
 now_ms
 limit=$((NOW + 10000))
@@ -152,9 +181,11 @@ done
 grep -q ' end ' "$TRACE" || die "the trace has no end"
 
 LOAD=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)
+MODE="keys to an idle explorer, $PAUSE ms apart"
+[ "$INTERVAL" -gt 0 ] && MODE="a key every $INTERVAL ms"
 GNUPLOT=$(command -v gnuplot >/dev/null && echo gnuplot || echo "built-in plot (no gnuplot)")
 awk -v sentfile="$SENT" -v size="${COLS}x${LINES_}" -v load="$LOAD" -v gp="$GNUPLOT" -v misses="$misses" \
-	-v args="${ARGS[*]:-}" -v plotev="$PLOT_EV" '
+	-v args="${ARGS[*]:-}" -v plotev="$PLOT_EV" -v mode="$MODE" '
 function field(name,   i, kv) {
 	for (i = 4; i <= NF; i++) { split($i, kv, "="); if (kv[1] == name) return kv[2] }
 	return ""
@@ -210,15 +241,18 @@ END {
 			}
 			else { bgn++; if (s in runat) { add("bgrun", runat[s] - at[s]); add("late", late[s]) } }
 		}
-		if (k <= nsent) add("sent", kt[k] - (sent[k] - offset))
+		if (k <= nsent) {
+			add("sent", kt[k] - (sent[k] - offset))
+			add("sentnum", nt[i] - (sent[k] - offset))
+		}
 		if ((j = first(pt, ps, np, kt[k], s))) {
 			add("plot", pt[j] - kt[k])
 			if (pw[j] != "") add("plotw", pw[j])
 		}
 		if ((j = first(sdt, sds, nsd, kt[k], s))) { add("seeds", sdt[j] - kt[k]); add("seedw", sdw[j]) }
 	}
-	printf "vbix explorer latency: %s, preset %s%s, %s, load average %s\n", size, preset,
-		args != "" ? " (" args ")" : "", gp, load
+	printf "vbix explorer latency: %s, preset %s%s, %s, %s, load average %s\n", size, preset,
+		args != "" ? " (" args ")" : "", gp, mode, load
 	if (!n["num"]) { print "no key press showed new numbers"; exit 1 }
 	sort("num")
 	printf "key-to-numbers: median %.1f ms, p90 %.1f ms over %d key presses\n", q("num", 0.5), q("num", 0.9), n["num"]
@@ -237,7 +271,8 @@ END {
 	row("  " plotev " on its worker", "plotw")
 	row("key read -> seed average on screen", "seeds")
 	row("  seed average on its worker", "seedw")
-	row("tmux send-keys -> key read (outside vbix)", "sent")
+	row("tmux send-keys -> key read (tmux, and a busy loop)", "sent")
+	row("tmux send-keys -> new numbers on screen", "sentnum")
 	for (w in params) row("key read -> new numbers, " w, "num:" w)
 	if (bgn) printf "  %d of the runs went to the background worker\n", bgn
 	if (superseded) printf "  %d cases were superseded before drawn (counted to the newer numbers)\n", superseded
