@@ -3,6 +3,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli.h"
 #include "preset.h"
@@ -58,6 +61,20 @@ static void print_timing(const tui_ui *u)
 	}
 }
 
+/* Every key frees a run's histories and allocates the next one's (about
+ * 0.9 MB per case for the paper's case). With glibc's adaptive thresholds
+ * that memory went back to the kernel each time (munmap, or the heap's top
+ * trimmed) and the next run faulted ~450 fresh pages in: ~5 ms of the UI
+ * thread per key on this machine, half the run. Kept in the heap below
+ * these thresholds, it is reused. */
+static void keep_run_memory(void)
+{
+#ifdef __GLIBC__
+	mallopt(M_MMAP_THRESHOLD, 32 << 20); /* glibc's largest on 64-bit */
+	mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
+
 /* vbix tui [PRESET] [--set K=V]... [options]. */
 int cmd_tui(int argc, char **argv)
 {
@@ -103,6 +120,7 @@ int cmd_tui(int argc, char **argv)
 		}
 	}
 	free(rest);
+	keep_run_memory();
 	tui_app *app = calloc(1, sizeof *app);
 	tui_ui *u = calloc(1, sizeof *u);
 	if (!app || !u) {
