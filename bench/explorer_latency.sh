@@ -20,7 +20,7 @@
 #                (typing): a key that comes while the loop renders a plot
 #                waits to be read, which only the tmux send-keys rows show
 #                (beside their idle figure: tmux's own delivery time)
-#   -b DIR       the build directory holding vbix (default build)
+#   -b DIR       the build directory holding vbix (default build/ of this tree)
 #   -s WxH       terminal size (default 120x40)
 #   --rows LIST  the front parameters stepped, by row: 0 crack depth, 1 crack
 #                location, 2 speed, 3 acceleration, 4 TMD mass ratio (default
@@ -36,10 +36,10 @@
 # Percentiles: linear interpolation between the order statistics (type 7,
 # as vbix stats). Exit status 0, or 1 when the explorer could not be driven.
 set -uo pipefail
-cd "$(dirname "$0")/.."
 export LC_ALL=C # EPOCHREALTIME and awk with a '.'
+ROOT=$(cd "$(dirname "$0")/.." && pwd) || exit 1
 
-N=30 PAUSE=300 INTERVAL=0 BUILD=build SIZE=120x40 ENVELOPE=0 KEEP="" ROWLIST="0 2 4 1"
+N=30 PAUSE=300 INTERVAL=0 BUILD=$ROOT/build SIZE=120x40 ENVELOPE=0 KEEP="" ROWLIST="0 2 4 1"
 while [ $# -gt 0 ]; do
 	case $1 in
 	-n) N=$2; shift 2 ;;
@@ -63,6 +63,8 @@ done
 [ ${#ROWS[@]} -gt 0 ] || { echo "explorer_latency: --rows is empty" >&2; exit 2; }
 COLS=${SIZE%x*} LINES_=${SIZE#*x}
 VBIX=$(realpath "$BUILD/vbix" 2>/dev/null) || { echo "explorer_latency: no $BUILD/vbix (run ./setup.sh)" >&2; exit 1; }
+[ -n "$KEEP" ] && KEEP=$(realpath -m "$KEEP")
+cd "$ROOT" || exit 1
 command -v tmux >/dev/null || { echo "explorer_latency: needs tmux" >&2; exit 1; }
 
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/vbix-latency-XXXXXX")
