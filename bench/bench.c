@@ -157,8 +157,16 @@ int main(int argc, char **argv)
 	}
 	printf("modal analysis + model (10 modes, 1 crack): %8.1f us\n", 1e6 * median(t, reps));
 
-	/* one passage of the pakrashi case, each case */
+	/* one passage of the pakrashi case, each case: exact stepping (the
+	 * default; targets 0.5 ms with TMD and free phase, 0.25 ms without the
+	 * free phase), then Newmark at its own step for comparison */
+	const char *const variant[3] = {"free phase incl.", "no free phase", "Newmark, free phase incl."};
+	for (int v = 0; v < 3; v++) {
 	p = pakrashi();
+	if (v == 1)
+		p.t_free = 0;
+	if (v == 2)
+		p.integrator = VBIX_INTEGRATOR_NEWMARK;
 	vbix_model *m;
 	if (vbix_model_new(&p, &m, &err))
 		die(&err);
@@ -174,11 +182,13 @@ int main(int argc, char **argv)
 			t[r] = (now() - t0) / inner;
 		}
 		double med = median(t, reps);
-		printf("passage, pakrashi %-7s (10 modes, %ld steps of %.3g s, free phase incl.): %7.3f ms, %6.1f "
+		printf("passage, pakrashi %-7s (10 modes, %ld steps of %.3g s, %s): %7.3f ms, %6.1f "
 		       "ns/step\n",
-		       with ? "TMD" : "no TMD", steps, vbix_model_dt(m), 1e3 * med, 1e9 * med / steps);
+		       with ? "TMD" : "no TMD", steps, vbix_model_dt(m), variant[v], 1e3 * med, 1e9 * med / steps);
 	}
 	vbix_model_free(m);
+	}
+	p = pakrashi();
 
 	/* Fig. 8 sweep */
 	vbix_sweep_axis axes[2];
