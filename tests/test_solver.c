@@ -400,6 +400,30 @@ static void test_non_finite_is_an_error(void)
 	vbix_model_free(m);
 }
 
+/* Newmark at a fine step (12 microseconds, its period error 1e-5 on mode
+ * 10) against the exact default: every peak of the paper's case, cracked
+ * and accelerating, within 0.1 %. */
+static void test_newmark_against_exact(void)
+{
+	vbix_params p = pakrashi();
+	p.crack[0].depth = 0.3;
+	p.acc = 1.0;
+	vbix_model *m = build(&p, "exact"), *mn;
+	p.integrator = VBIX_INTEGRATOR_NEWMARK;
+	p.dt = 1.2e-5;
+	mn = build(&p, "Newmark at 12 us");
+	vbix_run_result a, b;
+	if (m && mn && !run(m, &a, "exact") && !run(mn, &b, "Newmark"))
+		for (int i = 0; i < VBIX_NPEAK; i++) {
+			CHECK_CLOSE(a.no_tmd.passage.v[i], b.no_tmd.passage.v[i], 1e-3, 0,
+				    "%s of the passage: exact default step = fine Newmark (no TMD)", vbix_peak_names[i]);
+			CHECK_CLOSE(a.tmd.free.v[i], b.tmd.free.v[i], 1e-3, 0,
+				    "%s of the free phase: exact default step = fine Newmark (TMD)", vbix_peak_names[i]);
+		}
+	vbix_model_free(m);
+	vbix_model_free(mn);
+}
+
 int main(void)
 {
 	test_sdof_convergence();
@@ -409,6 +433,7 @@ int main(void)
 	test_braking_stop();
 	test_contact_force_tyre_law();
 	test_default_dt_converged();
+	test_newmark_against_exact();
 	test_non_finite_is_an_error();
 	/* the checks a complete run makes (a failed setup is a failed check of
 	 * its own): fewer means some were skipped without a word */
