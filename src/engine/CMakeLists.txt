@@ -13,6 +13,7 @@ add_library(vbix_engine STATIC
   model.c
   solver.c
   solver_start.c
+  solver_record.c
   dense.c
   propagator.c
   loads.c

@@ -587,192 +587,6 @@ static int step(sys *S, double t)
 	return S->exact ? step_exact(S, t) : step_newmark(S, t);
 }
 
-/* ---- outputs ---- */
-
-/* The contact force of axle e on the road or beam, N. One axle: the
- * vehicle's weight less its inertia forces, F_c = P - sum_ij M_ij a_j
- * (equilibrium of the vehicle, exact at every step). Several: the tyre's
- * own force P + k (y - w - r) + c (y' - w' - r'), w the beam under it (0 on
- * the rigid road). P for a bare moving force. */
-static double axle_force(const sys *S, int e)
-{
-	const link *l = &S->lk[e];
-	double f = l->load;
-	if (l->dof < 0)
-		return f;
-	if (S->nax == 1) {
-		for (int i = 0; i < S->nv; i++)
-			if (S->mdiag)
-				f -= S->Ms[i] * S->sa[i];
-			else
-				f -= dot(S->nv, S->Mv[i], S->sa);
-		return f;
-	}
-	double w = 0.0, wd = 0.0;
-	if (l->on_beam) {
-		w = dot(S->n, l->g, S->q);
-		wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
-	}
-	return f + l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
-}
-
-/* The moment and shear peak where an axle stands on their section: a
- * kink and a jump of the static part that samples miss by up to v dt / 2
- * of the axle's travel. When an axle crosses a section (sim.x_obs or a
- * crack) between the last sample and this one, the load effects are
- * evaluated at the crossing, with the axle just left and just right of
- * it: the modal coordinates by cubic Hermite interpolation, the forces
- * linearly, the axles where they are then. */
-static void cross_sections(sys *S, out_state *o, double t, const double *fa, const double *ftmd)
-{
-	const loads *ld = &o->ld;
-	const int n = S->n;
-	for (int c = 0; c < ld->nsec; c++) {
-		const double xs = ld->xs[c];
-		for (int e = 0; e < S->nax; e++) {
-			const link *l = &S->lk[e];
-			const double x0 = S->prev_x[e], x1 = l->x;
-			if (!(x0 < xs && x1 >= xs))
-				continue;
-			const double th = (xs - x0) / (x1 - x0), h = t - S->prev_t;
-			const double th2 = th * th, th3 = th2 * th;
-			const double h00 = 2 * th3 - 3 * th2 + 1, h10 = (th3 - 2 * th2 + th) * h;
-			const double h01 = -2 * th3 + 3 * th2, h11 = (th3 - th2) * h;
-			double q[VBIX_MAX_MODES];
-			for (int j = 0; j < n; j++)
-				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
-			double fx[MAXL], ff[MAXL], gb[MAXL][VBIX_MAX_MODES];
-			const double *fg[MAXL];
-			int nf = 0, self = -1;
-			for (int a = 0; a < S->nax; a++) {
-				const double xa = S->prev_x[a] + th * (S->lk[a].x - S->prev_x[a]);
-				if (!(xa >= 0.0 && xa <= S->m->p.L) && a != e)
-					continue;
-				if (a == e)
-					self = nf;
-				fx[nf] = a == e ? xs : xa;
-				ff[nf] = S->prev_fa[a] + th * (fa[a] - S->prev_fa[a]);
-				modes_sample(S->m->md, fx[nf], gb[nf], NULL);
-				fg[nf] = gb[nf];
-				nf++;
-			}
-			for (int i = 0; i < S->ntmd; i++) {
-				fx[nf] = S->m->tmd[i].x;
-				ff[nf] = S->prev_ftmd[i] + th * (ftmd[i] - S->prev_ftmd[i]);
-				fg[nf++] = S->lk[S->nax + i].g;
-			}
-			const loads_forces F = {nf, fx, ff, fg};
-			double dq[VBIX_MAX_MODES];
-			loads_correction(ld, &F, q, dq);
-			for (int side = 0; side < 2; side++) {
-				/* the axle right of the section (the shear left of it), then left */
-				fx[self] = side ? nextafter(xs, -INFINITY) : xs;
-				out_section_peak(o, &F, dq, c, S->prev_t + th * h);
-			}
-		}
-	}
-}
-
-/* Keeps what cross_sections needs of this sample. */
-static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
-{
-	for (int j = 0; j < S->n; j++)
-		S->prev_q[j] = S->q[j], S->prev_qd[j] = S->qd[j];
-	for (int e = 0; e < S->nax; e++)
-		S->prev_fa[e] = fa[e], S->prev_x[e] = S->lk[e].x;
-	for (int i = 0; i < S->ntmd; i++)
-		S->prev_ftmd[i] = ftmd[i];
-	S->prev_t = t;
-	S->have_prev = 1;
-}
-
-/* Hands the state after a step to the outputs; amin[] tracks each axle's
- * smallest contact force on the span. */
-static int record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err)
-{
-	const vehicle_desc *veh = &S->m->veh;
-	out_sample smp; /* every field set below: no zero-fill of the whole struct on each step */
-	smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
-	smp.val[VBIX_BRIDGE_DISP] = S->obs[0], smp.val[VBIX_BRIDGE_VEL] = S->obs[1],
-	smp.val[VBIX_BRIDGE_ACC] = S->obs[2];
-	const int bd = veh->body_dof, wd = veh->wheel_dof;
-	smp.val[VBIX_BODY_DISP] = bd >= 0 ? S->s[bd] : 0.0, smp.val[VBIX_BODY_VEL] = bd >= 0 ? S->sd[bd] : 0.0,
-	smp.val[VBIX_BODY_ACC] = bd >= 0 ? S->sa[bd] : 0.0;
-	smp.val[VBIX_WHEEL_DISP] = wd >= 0 ? S->s[wd] : 0.0, smp.val[VBIX_WHEEL_VEL] = wd >= 0 ? S->sd[wd] : 0.0,
-	smp.val[VBIX_WHEEL_ACC] = wd >= 0 ? S->sa[wd] : 0.0;
-	smp.val[VBIX_MOMENT] = smp.val[VBIX_SHEAR] = 0.0; /* filled by the load effects */
-	/* the loads on the beam: axles on the span, then the TMDs */
-	double fx[MAXL], ff[MAXL], fs[MAXL], fa[VEHICLE_MAX_AXLES];
-	const double *fg[MAXL];
-	int nf = 0, on = 0;
-	double total = 0.0;
-	for (int e = 0; e < S->nax; e++) {
-		const link *l = &S->lk[e];
-		const double f = fa[e] = axle_force(S, e);
-		total += f;
-		if (!l->on_beam)
-			continue;
-		on = 1;
-		if (f < amin[e] || !isfinite(f))
-			amin[e] = f;
-		fx[nf] = l->x, ff[nf] = f, fs[nf] = l->load, fg[nf++] = l->g;
-	}
-	smp.fc = total;
-	/* one axle: out_record keeps the minimum; several: the per-axle minima */
-	smp.on_beam = S->nax == 1 && on;
-	smp.fc_defined = S->lk[0].dof >= 0;
-	smp.naxle_force = nf;
-	smp.naxles = S->nax;
-	smp.axle_force = fa;
-	double stroke[VBIX_MAX_TMDS];
-	for (int i = 0; i < S->ntmd; i++) {
-		const link *l = &S->lk[S->nax + i];
-		stroke[i] = S->s[S->nv + i] - S->wt[i];
-		double wdot = dot(S->n, l->g, S->qd);
-		fx[nf] = S->m->tmd[i].x;
-		ff[nf] = l->k * stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
-		fg[nf++] = l->g;
-	}
-	const double *ftmd = ff + nf - S->ntmd;
-	if (in_passage && S->have_prev && o->with_loads)
-		cross_sections(S, o, t, fa, ftmd);
-	keep_sample(S, t, fa, ftmd);
-	smp.ntmd = S->ntmd;
-	smp.tmd_disp = S->s + S->nv;
-	smp.stroke = stroke;
-	smp.nmodes = S->n;
-	smp.phi_obs = S->phi_obs;
-	smp.q = S->q;
-	smp.nforce = nf;
-	smp.force_x = fx, smp.force = ff, smp.force_g = fg, smp.axle_static = fs;
-	return out_record(o, &smp, k, in_passage, err);
-}
-
-/* Each axle's minimum contact force over the run (its static load if it
- * never was on the span), the overall minimum and the axle that would lift
- * off first. */
-static void axle_minima(const vbix_model *m, const double *amin, vbix_case_result *res)
-{
-	const vehicle_desc *v = &m->veh;
-	res->naxles = v->naxles;
-	res->liftoff_axle = 0;
-	double lowest = INFINITY;
-	for (int a = 0; a < v->naxles; a++) {
-		double f = amin[a] < INFINITY ? amin[a] : v->axle[a].static_load;
-		res->axle_min_force[a] = f;
-		if (f < lowest)
-			lowest = f;
-		if (f < 0 && (!res->liftoff_axle || f < res->axle_min_force[res->liftoff_axle - 1]))
-			res->liftoff_axle = a + 1;
-	}
-	if (v->naxles > 1)
-		res->min_contact_force = lowest;
-	else
-		res->axle_min_force[0] = res->min_contact_force;
-	if (res->min_contact_force < 0 && !res->liftoff_axle)
-		res->liftoff_axle = 1;
-}
-
 /* The modal force of the state, from the equations of motion (N): what
  * the exact step takes as the load at the start of the next step. */
 static void modal_force(sys *S)
@@ -890,7 +704,7 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 	if (!rc) {
 		modal_force(S);
 		observe(S, S->np);
-		rc = record(S, o, 0.0, 0, 1, amin, err);
+		rc = solver_record(S, o, 0.0, 0, 1, amin, err);
 		for (long k = 1; k <= n_total && !rc; k++) {
 			double t = k <= n_pass ? k * m->dt : m->kin.t_end + (k - n_pass) * m->dt_free;
 			if (k == n_pass + 1 && m->dt_free != m->dt)
@@ -901,15 +715,15 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 				rc = vbix_fail(err, VBIX_ENUMERIC, "solver: singular system at t = %g s (step %ld)",
 					       t, k);
 			else
-				rc = record(S, o, t, k, k < n_pass ? 1 : k > n_pass ? 0 : n_total > n_pass ? 2 : 1, amin, err);
+				rc = solver_record(S, o, t, k, k < n_pass ? 1 : k > n_pass ? 0 : n_total > n_pass ? 2 : 1, amin, err);
 			if (!rc && k == n_pass && n_total > n_pass && S->exact && leave_span(S))
-				rc = record(S, o, t, k, 3, amin, err);
+				rc = solver_record(S, o, t, k, 3, amin, err);
 		}
 	}
 	if (!rc)
 		rc = out_close(o, m->veh.weight, err);
 	if (!rc)
-		axle_minima(m, amin, res);
+		solver_axle_minima(m, amin, res);
 	if (rc && hist)
 		vbix_history_free(hist);
 	free(S);

@@ -5,6 +5,7 @@
 #define VBIX_SOLVER_SYS_H
 
 #include "model_internal.h"
+#include "solver_out.h"
 
 #define MAXS (VEHICLE_MAX_DOF + VBIX_MAX_TMDS)   /* lumped DOFs */
 #define MAXL (VEHICLE_MAX_AXLES + VBIX_MAX_TMDS) /* links */
@@ -94,6 +95,13 @@ int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS]);
 /* Places the vehicle and its axles at time t (s): positions, modal vectors
  * where they touch the beam (zero on the rigid road), the road under them. */
 void solver_place_axles(sys *S, double t);
+
+/* Hands the state after step k at t (s) to the outputs o (in_passage as
+ * out_record); amin[] tracks each axle's smallest contact force (N). */
+int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err);
+
+/* Each axle's minimum contact force into res from amin (N). */
+void solver_axle_minima(const vbix_model *m, const double *amin, vbix_case_result *res);
 
 /* The state at t = 0 (docs/physics.md §7.4, §10.1). */
 int solver_initial_state(sys *S, vbix_error *err);
