@@ -39,3 +39,41 @@ int dense_solve(int n, int stride, double *a, double *b)
 	return 0;
 }
 
+
+int dense_invert(int n, int stride, const double *a, double *inv, int istride)
+{
+	if (n < 1 || n > DENSE_MAX)
+		return 1;
+	double w[DENSE_MAX][2 * DENSE_MAX];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < 2 * n; j++)
+			w[i][j] = j < n ? a[i * stride + j] : (j - n == i);
+	for (int c = 0; c < n; c++) {
+		int p = c;
+		for (int r = c + 1; r < n; r++)
+			if (fabs(w[r][c]) > fabs(w[p][c]))
+				p = r;
+		if (w[p][c] == 0.0)
+			return 1;
+		if (p != c)
+			for (int j = 0; j < 2 * n; j++) {
+				double t = w[c][j];
+				w[c][j] = w[p][j];
+				w[p][j] = t;
+			}
+		double piv = w[c][c];
+		for (int j = 0; j < 2 * n; j++)
+			w[c][j] /= piv;
+		for (int r = 0; r < n; r++) {
+			if (r == c || w[r][c] == 0.0)
+				continue;
+			double f = w[r][c];
+			for (int j = 0; j < 2 * n; j++)
+				w[r][j] -= f * w[c][j];
+		}
+	}
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			inv[i * istride + j] = w[i][n + j];
+	return 0;
+}

@@ -2,6 +2,8 @@
  * matrix exponential of the oscillator augmented with the load's ramp. */
 #include "propagator.h"
 
+#include "dense.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -120,46 +122,11 @@ static void expm(int n, double a[NA][NA], double e[NA][NA])
 	}
 }
 
-/* inv = m^-1 (nb x nb, rows `stride` apart) by Gauss-Jordan; 0 on success. */
-static int invert(int nb, int stride, const double *m, double inv[PROPAGATOR_MAX_DOF][PROPAGATOR_MAX_DOF])
-{
-	double w[PROPAGATOR_MAX_DOF][2 * PROPAGATOR_MAX_DOF];
-	for (int i = 0; i < nb; i++)
-		for (int j = 0; j < 2 * nb; j++)
-			w[i][j] = j < nb ? m[i * stride + j] : (j - nb == i);
-	for (int c = 0; c < nb; c++) {
-		int p = c;
-		for (int r = c + 1; r < nb; r++)
-			if (fabs(w[r][c]) > fabs(w[p][c]))
-				p = r;
-		if (w[p][c] == 0.0)
-			return 1;
-		for (int j = 0; j < 2 * nb; j++) {
-			double t = w[c][j];
-			w[c][j] = w[p][j];
-			w[p][j] = t;
-		}
-		const double piv = w[c][c];
-		for (int j = 0; j < 2 * nb; j++)
-			w[c][j] /= piv;
-		for (int r = 0; r < nb; r++)
-			if (r != c && w[r][c] != 0.0) {
-				const double f = w[r][c];
-				for (int j = 0; j < 2 * nb; j++)
-					w[r][j] -= f * w[c][j];
-			}
-	}
-	for (int i = 0; i < nb; i++)
-		for (int j = 0; j < nb; j++)
-			inv[i][j] = w[i][nb + j];
-	return 0;
-}
-
 int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
 			  const propagator_block *out)
 {
 	double mi[PROPAGATOR_MAX_DOF][PROPAGATOR_MAX_DOF];
-	if (nb < 1 || nb > PROPAGATOR_MAX_DOF || invert(nb, stride, M, mi))
+	if (nb < 1 || nb > PROPAGATOR_MAX_DOF || dense_invert(nb, stride, M, &mi[0][0], PROPAGATOR_MAX_DOF))
 		return 1;
 	/* the state (s, s', f, f' h) over one step: the load's slope is scaled
 	 * by h so that f1 - f0 enters as a load, not a rate */

@@ -10,40 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+_Static_assert(MAXS <= DENSE_MAX, "dense_invert takes the lumped block");
+
 int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS])
 {
-	double w[MAXS][2 * MAXS];
-	for (int i = 0; i < n; i++)
-		for (int j = 0; j < 2 * n; j++)
-			w[i][j] = j < n ? a[i][j] : (j - n == i);
-	for (int c = 0; c < n; c++) {
-		int p = c;
-		for (int r = c + 1; r < n; r++)
-			if (fabs(w[r][c]) > fabs(w[p][c]))
-				p = r;
-		if (w[p][c] == 0.0)
-			return 1;
-		if (p != c)
-			for (int j = 0; j < 2 * n; j++) {
-				double t = w[c][j];
-				w[c][j] = w[p][j];
-				w[p][j] = t;
-			}
-		double piv = w[c][c];
-		for (int j = 0; j < 2 * n; j++)
-			w[c][j] /= piv;
-		for (int r = 0; r < n; r++) {
-			if (r == c || w[r][c] == 0.0)
-				continue;
-			double f = w[r][c];
-			for (int j = 0; j < 2 * n; j++)
-				w[r][j] -= f * w[c][j];
-		}
-	}
-	for (int i = 0; i < n; i++)
-		for (int j = 0; j < n; j++)
-			inv[i][j] = w[i][n + j];
-	return 0;
+	return dense_invert(n, MAXS, &a[0][0], &inv[0][0], MAXS);
 }
 
 /* Solves the small dense system a x = b (a, b destroyed); 0 on success. */
