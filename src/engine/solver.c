@@ -517,7 +517,7 @@ static inline __attribute__((always_inline)) int step_exact_n(sys *S, double t, 
 	}
 }
 
-static int step_exact(sys *S, double t)
+SOLVER_HOT static int step_exact(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
@@ -535,7 +535,7 @@ static int step_exact(sys *S, double t)
 	}
 }
 
-static int step_newmark(sys *S, double t)
+SOLVER_HOT static int step_newmark(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
