@@ -1,7 +1,9 @@
 /* vbix_sweep_run: a subset of grid indices gives the same rows, bit for
  * bit, as the whole grid (so shards merge to the single sweep); the row
  * callback sees each row once with its index, rows not kept when asked;
- * a non-zero return stops the sweep; bad indices are refused. */
+ * a non-zero return stops the sweep; bad indices are refused. The modes
+ * a sweep shares between rows with the same beam (modes_cache.c) give each
+ * row what a model of its own would, bit for bit, beyond the cache's size. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,8 +42,55 @@ static int on_row(void *ctx, const vbix_sweep_row *row)
 	return c->stop_after && c->calls >= c->stop_after;
 }
 
+/* Every row of a crack.depth x bridge.E x vehicle.v0 sweep on 2 threads
+ * against its own model and run: 40 beams, more than the cache keeps, each
+ * visited twice (the speed axis is the slowest). */
+static void test_shared_modes(void)
+{
+	vbix_params p;
+	vbix_params_default(&p);
+	p.modes = 3;
+	p.t_free = 0;
+	vbix_sweep_axis ax[3];
+	vbix_error err;
+	int rc = vbix_sweep_axis_parse("vehicle.v0", "20,30", p.L, &ax[0], &err);
+	rc = rc ? rc : vbix_sweep_axis_parse("crack.depth", "0:0.38:0.02", p.L, &ax[1], &err);
+	rc = rc ? rc : vbix_sweep_axis_parse("bridge.E", "3e10,3.5e10", p.L, &ax[2], &err);
+	vbix_sweep_row *rows = NULL;
+	size_t n = 0;
+	rc = rc ? rc : vbix_sweep(&p, ax, 3, 2, NULL, NULL, &rows, &n, &err);
+	CHECK(rc == VBIX_OK && n == 80, "the shared-modes sweep: %s, %zu rows", rc ? err.msg : "ok", n);
+	int bad = 0;
+	for (size_t i = 0; rows && i < n; i++) {
+		vbix_sweep_row own = {.index = i};
+		vbix_params q = p;
+		vbix_sweep_row_values(ax, 3, i, own.values);
+		vbix_model *m = NULL;
+		for (int a = 0; a < 3 && !rc; a++)
+			rc = vbix_param_set_number(&q, ax[a].key, own.values[a], &err);
+		rc = rc ? rc : vbix_model_new(&q, &m, &err);
+		rc = rc ? rc : vbix_run(m, &own.result, NULL, NULL, &err);
+		vbix_model_free(m);
+		own.status = rc;
+		snprintf(own.msg, sizeof own.msg, "%s", rc ? err.msg : "");
+		const vbix_case_result *x = &rows[i].result.tmd, *y = &own.result.tmd;
+		if (!same_row(&rows[i], &own, 3) || memcmp(&x->passage, &y->passage, sizeof x->passage) ||
+		    memcmp(x->crack_moment, y->crack_moment, sizeof x->crack_moment))
+			bad++;
+		rc = VBIX_OK;
+	}
+	CHECK(bad == 0, "%d of %zu rows differ from their own model's run", bad, n);
+	CHECK(rows && rows[2].result.no_tmd.passage.v[VBIX_BRIDGE_DISP] != rows[0].result.no_tmd.passage.v[VBIX_BRIDGE_DISP] &&
+		      rows[1].result.no_tmd.passage.v[VBIX_BRIDGE_DISP] != rows[0].result.no_tmd.passage.v[VBIX_BRIDGE_DISP],
+	      "the crack depth and E change the response");
+	free(rows);
+	for (int a = 0; a < 3; a++)
+		vbix_sweep_axis_free(&ax[a]);
+}
+
 int main(void)
 {
+	test_shared_modes();
 	vbix_params p;
 	vbix_params_default(&p);
 	p.modes = 3;

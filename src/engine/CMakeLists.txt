@@ -7,6 +7,7 @@ add_library(vbix_engine STATIC
   crack.c
   tmd.c
   modes.c
+  modes_cache.c
   vehicle.c
   road.c
   model_road.c

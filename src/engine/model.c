@@ -241,7 +241,7 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 	return VBIX_OK;
 }
 
-int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
+int model_new_cached(const vbix_params *params, modes_cache *cache, vbix_model **out, vbix_error *err)
 {
 	*out = NULL;
 	int rc = vbix_params_validate(params, err);
@@ -256,7 +256,7 @@ int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
 
 	modes_beam beam = {.L = p->L, .EI = p->E * p->I, .m = p->rho * p->A};
 	sort_cracks(p, &beam);
-	rc = modes_compute(&beam, p->modes, &m->md, err);
+	rc = modes_cache_get(cache, &beam, p->modes, &m->md, err);
 	if (rc)
 		goto fail;
 	m->n = p->modes;
@@ -303,6 +303,11 @@ int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
 fail:
 	vbix_model_free(m);
 	return rc;
+}
+
+int vbix_model_new(const vbix_params *params, vbix_model **out, vbix_error *err)
+{
+	return model_new_cached(params, NULL, out, err);
 }
 
 void vbix_model_free(vbix_model *m)

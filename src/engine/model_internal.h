@@ -1,9 +1,11 @@
-/* The inside of vbix_model, shared by model.c, solver.c and run.c only. */
+/* The inside of vbix_model, shared by the engine's model, solver, run and
+ * sweep only. */
 #ifndef VBIX_MODEL_INTERNAL_H
 #define VBIX_MODEL_INTERNAL_H
 
 #include "vbix.h"
 #include "modes.h"
+#include "modes_cache.h"
 #include "road.h"
 #include "vehicle.h"
 
@@ -24,6 +26,10 @@ struct vbix_model {
 	double road_rms;    /* m, RMS elevation of the road built (0 when smooth) */
 	char warning[256];
 };
+
+/* vbix_model_new taking the modes from cache when it has this beam's
+ * (modes_cache.h; NULL: computed). */
+int model_new_cached(const vbix_params *params, modes_cache *cache, vbix_model **out, vbix_error *err);
 
 /* model_road.c: the road of a model (docs/physics.md §10.1). */
 

@@ -5,6 +5,7 @@
 #include "modes.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +13,8 @@
 #define TABLE_STEP 0.1 /* lambda_max * node spacing */
 
 struct modes {
+	atomic_int refs; /* holders: modes_free releases at the last */
+	modes_beam beam; /* what was computed, for modes_match */
 	int n, nseg;
 	double L, EI, m;
 	double xs[MODES_MAX_SEG + 1];
@@ -431,7 +434,7 @@ void modes_sample(const modes *md, double x, double *phi, double *dphi)
 
 void modes_free(modes *md)
 {
-	if (!md)
+	if (!md || atomic_fetch_sub(&md->refs, 1) > 1)
 		return;
 	free(md->lambda);
 	free(md->omega);
@@ -454,6 +457,8 @@ int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err)
 	modes *md = calloc(1, sizeof *md);
 	if (!md)
 		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
+	atomic_init(&md->refs, 1);
+	md->beam = *beam;
 	md->n = n;
 	md->nseg = lo.nseg;
 	md->L = beam->L;
@@ -508,6 +513,24 @@ int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err)
 	}
 	*out = md;
 	return VBIX_OK;
+}
+
+modes *modes_ref(modes *md)
+{
+	atomic_fetch_add(&md->refs, 1);
+	return md;
+}
+
+/* Field by field: the padding of modes_beam is not compared. */
+int modes_match(const modes *md, const modes_beam *beam, int n)
+{
+	const modes_beam *b = &md->beam;
+	if (md->n != n || b->L != beam->L || b->EI != beam->EI || b->m != beam->m || b->ncracks != beam->ncracks)
+		return 0;
+	for (int i = 0; i < b->ncracks; i++)
+		if (b->crack_x[i] != beam->crack_x[i] || b->crack_theta[i] != beam->crack_theta[i])
+			return 0;
+	return 1;
 }
 
 double modes_lambda(const modes *md, int j)

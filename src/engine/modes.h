@@ -25,8 +25,16 @@ typedef struct modes modes;
  * sampling. */
 int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err);
 
-/* Releases the result (NULL is fine). */
+/* Releases a holder's reference (NULL is fine); the last frees the result.
+ * A result is read-only once computed, so holders may share it across
+ * threads. */
 void modes_free(modes *md);
+
+/* Takes another reference to md and returns it. */
+modes *modes_ref(modes *md);
+
+/* 1 if md holds the first n modes of exactly this beam, else 0. */
+int modes_match(const modes *md, const modes_beam *beam, int n);
 
 /* lambda_j (1/m) of mode j (0-based). */
 double modes_lambda(const modes *md, int j);

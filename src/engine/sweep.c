@@ -1,6 +1,7 @@
 /* Parametric sweeps on a pool of threads; each row is independent and
  * written to its own slot, so the order never depends on scheduling. */
 #include "vbix.h"
+#include "model_internal.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -152,6 +153,7 @@ typedef struct {
 	atomic_int cancel;
 	const vbix_sweep_opts *opts;
 	pthread_mutex_t lock;
+	modes_cache *modes; /* the modes of each distinct beam, computed once */
 } sweep_job;
 
 void vbix_sweep_row_values(const vbix_sweep_axis *axes, int naxes, size_t index, double *values)
@@ -177,7 +179,7 @@ static void run_row(const sweep_job *J, size_t index, vbix_sweep_row *row)
 		rc = vbix_param_set_number(&p, J->axes[a].key, row->values[a], &err);
 	vbix_model *m = NULL;
 	if (!rc)
-		rc = vbix_model_new(&p, &m, &err);
+		rc = model_new_cached(&p, J->modes, &m, &err);
 	if (!rc)
 		rc = vbix_run(m, &row->result, NULL, NULL, &err);
 	vbix_model_free(m);
@@ -269,6 +271,9 @@ int vbix_sweep_run(const vbix_params *base, const vbix_sweep_axis *axes, int nax
 			return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu sweep rows", nrun);
 	}
 	pthread_mutex_init(&J.lock, NULL);
+	modes_cache cache;
+	modes_cache_init(&cache);
+	J.modes = &cache;
 	int jobs = opts->jobs;
 	if (jobs <= 0) {
 		long nc = sysconf(_SC_NPROCESSORS_ONLN);
@@ -287,6 +292,7 @@ int vbix_sweep_run(const vbix_params *base, const vbix_sweep_axis *axes, int nax
 	for (int i = 0; i < started; i++)
 		pthread_join(th[i], NULL);
 	pthread_mutex_destroy(&J.lock);
+	modes_cache_clear(&cache);
 	if (atomic_load(&J.cancel)) {
 		free(J.rows);
 		return vbix_fail(err, VBIX_ECANCEL, "sweep cancelled");
