@@ -23,6 +23,10 @@ add_library(vbix_engine STATIC
   sweep.c
   stats.c
   schema.c
+  spectrum.c
+  driveby.c
+  driveby_damage.c
+  frf.c
 )
 target_include_directories(vbix_engine
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

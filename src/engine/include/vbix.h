@@ -783,4 +783,173 @@ int vbix_stats_reduce(const vbix_sweep_axis *axes, int naxes, const char *axis, 
 /* Releases what vbix_stats_reduce allocated (harmless twice). */
 void vbix_stats_free(vbix_stats *s);
 
+/* ---- spectra ---- */
+
+/* Amplitude spectra of sampled signals (docs/physics.md, drive-by): the
+ * mean removed, a window, zero padding to a power of two, a radix-2 FFT,
+ * single-sided and divided by the window's coherent gain, so a sinusoid of
+ * amplitude A gives a peak of height A. */
+
+enum vbix_window { VBIX_WINDOW_HANN, VBIX_WINDOW_RECT, VBIX_WINDOW_HAMMING };
+
+/* Window names in enum vbix_window order, NULL-terminated. */
+extern const char *const vbix_window_names[];
+
+typedef struct {
+	int window; /* enum vbix_window */
+	int pad;    /* zero padding: the FFT has the next power of two >= pad n points (1..64) */
+} vbix_spectrum_opts;
+
+typedef struct {
+	size_t n;          /* samples of the record */
+	double dt;         /* s, sample step */
+	double duration;   /* s, n dt */
+	size_t nfft;       /* FFT points after zero padding */
+	int window, pad;   /* as asked */
+	double df;         /* Hz, bin spacing 1 / (nfft dt) */
+	double resolution; /* Hz, 1 / duration: two peaks closer than this merge */
+	double mean;       /* the record's mean, removed before the window (signal units) */
+	size_t nbins;      /* nfft / 2 + 1 */
+	double *f;         /* Hz, k df */
+	double *amp;       /* amplitude, signal units */
+} vbix_spectrum;
+
+/* A spectral peak: frequency (Hz) and height, between bins by a parabola
+ * through the three bins around the local maximum. */
+typedef struct {
+	double f, amp;
+} vbix_peak_found;
+
+/* The spectrum of x[0..n) sampled every dt s (opts NULL: Hann, pad 8). */
+int vbix_spectrum_compute(const double *x, size_t n, double dt, const vbix_spectrum_opts *opts, vbix_spectrum *s,
+			  vbix_error *err);
+
+/* Releases the arrays of s (harmless twice). */
+void vbix_spectrum_free(vbix_spectrum *s);
+
+/* The local maxima of s with f_lo <= f <= f_hi (Hz), the highest first,
+ * at most max of them into peaks; returns how many. */
+int vbix_spectrum_peaks(const vbix_spectrum *s, double f_lo, double f_hi, vbix_peak_found *peaks, int max);
+
+/* The highest local maximum in [f_lo, f_hi] Hz; VBIX_ENUMERIC (peak NaN)
+ * when there is none. */
+int vbix_spectrum_peak(const vbix_spectrum *s, double f_lo, double f_hi, vbix_peak_found *peak);
+
+/* ---- drive-by monitoring ---- */
+
+/* The vehicle as a sensor (docs/physics.md, drive-by): the spectra of the
+ * quarter car's body and wheel accelerations while it is on the span, and
+ * of the contact-point response u_c recovered from them, with the expected
+ * peaks; the bridge frequency identified from a peak; the damage indicator
+ * (its change from the healthy beam) over road seeds. */
+
+enum vbix_driveby_signal {
+	VBIX_DB_BODY_ACC,     /* m/s^2, body acceleration */
+	VBIX_DB_WHEEL_ACC,    /* m/s^2, wheel acceleration */
+	VBIX_DB_CONTACT_DISP, /* m, contact-point response u_c from the vehicle's signals */
+	VBIX_DB_CONTACT_ACC,  /* m/s^2, its second derivative (central differences) */
+	VBIX_DB_NSIGNAL
+};
+
+/* Signal names in enum order ("body_acc", "wheel_acc", "contact_disp",
+ * "contact_acc") and units, NULL-terminated. */
+extern const char *const vbix_driveby_signal_names[];
+extern const char *const vbix_driveby_signal_units[];
+
+typedef struct {
+	vbix_spectrum_opts spectrum; /* window and zero padding */
+	int signal;                  /* enum vbix_driveby_signal the bridge frequency is identified from */
+	double f_lo, f_hi;           /* Hz, band searched for it; NaN: 0.6 .. 1.4 times the intact f1 */
+	int with_tmd;                /* 1: the bridge carries the model's TMDs */
+} vbix_driveby_opts;
+
+/* Fills o with the defaults: Hann, pad 8, contact_acc, the auto band, no TMD. */
+void vbix_driveby_opts_default(vbix_driveby_opts *o);
+
+typedef struct {
+	/* the record: the samples with the vehicle on the span */
+	size_t n;
+	double dt;                     /* s */
+	double t_start, t_end;         /* s */
+	double *t, *x_v;               /* s, m (n each) */
+	double *sig[VBIX_DB_NSIGNAL];  /* n each */
+	double *w_c;                   /* m, beam deflection under the wheel (from the modes), n */
+	double *r_c;                   /* m, road displacement under the wheel (positive down), n */
+	double contact_error;          /* m, max |u_c - (w_c + r_c)|: how well u_c was recovered */
+	double contact_peak;           /* m, max |w_c + r_c| */
+	vbix_spectrum spec[VBIX_DB_NSIGNAL];
+	/* expected peaks, Hz */
+	double f_vehicle; /* the body (bounce) frequency of the quarter car on rigid ground */
+	double f_wheel;   /* its wheel-hop frequency */
+	double f_drive;   /* v / L, v the mean speed on the span */
+	double f_bridge;  /* f1 of this (cracked) beam */
+	double f_intact;  /* f1 of the intact beam */
+	double f_minus, f_plus; /* f_bridge -+ v / (2 L) */
+	double speed;     /* m/s, mean speed on the span */
+	/* identification */
+	int signal;
+	double f_lo, f_hi;  /* Hz, band searched */
+	vbix_peak_found id; /* the highest peak of spec[signal] in the band (f NaN: none) */
+} vbix_driveby;
+
+/* Drives the model's quarter car over its beam (without the free phase)
+ * and analyses the passage; o NULL = defaults. VBIX_EINPUT for another
+ * vehicle model, a bad band or window. Free d with vbix_driveby_free. */
+int vbix_driveby_run(const vbix_model *m, const vbix_driveby_opts *o, vbix_driveby *d, vbix_error *err);
+
+/* Releases the arrays of d (harmless twice). */
+void vbix_driveby_free(vbix_driveby *d);
+
+/* The damage indicator over road seeds: per seed, the identified frequency
+ * of the healthy beam (every crack depth 0) and of the model's beam on the
+ * same road, and its change. */
+typedef struct {
+	int nseeds;               /* seeds run (1 on a smooth road: there is only one road) */
+	int *seed;                /* road.seed of each */
+	double *f_healthy;        /* Hz, identified, healthy beam */
+	double *f_damaged;        /* Hz, identified, the model's beam */
+	double *shift;            /* Hz, f_damaged - f_healthy (NaN when a peak was not found) */
+	vbix_stat healthy, damaged, shift_stat; /* Hz, over the seeds */
+	double f_intact, f_cracked; /* Hz, f1 of the two beams (the modal truth) */
+	double rel_shift;         /* mean shift / mean f_healthy */
+	double z;                 /* |mean shift| / sd of the shift (NaN for one seed) */
+	int detectable;           /* 1 when the mean shift is negative and |mean| > 2 sd (one seed: shift < 0) */
+} vbix_driveby_damage;
+
+/* Runs seeds seed0 .. seed0 + nseeds - 1 (1..10000 of them) with jobs
+ * threads (<= 0: one per core). Free with vbix_driveby_damage_free. */
+int vbix_driveby_damage_run(const vbix_model *m, const vbix_driveby_opts *o, int seed0, int nseeds, int jobs,
+			    vbix_driveby_damage *out, vbix_error *err);
+
+/* Releases the arrays of d (harmless twice). */
+void vbix_driveby_damage_free(vbix_driveby_damage *d);
+
+/* ---- frequency response ---- */
+
+/* The receptance H(x_obs, x_load, f) = w(x_obs) / F of the beam under a
+ * harmonic force F e^{i 2 pi f t} at x_load, exact from the modes kept and
+ * the TMD equations (docs/physics.md, frequency response):
+ * [diag(M_j (omega_j^2 - omega^2 + 2 i zeta omega_j omega)) - sum_i D_i phi_i phi_i^T] q = Phi(x_load),
+ * D_i = omega^2 m_i s_i / (s_i - omega^2 m_i), s_i = k_i + i omega c_i. */
+
+typedef struct {
+	double re, im; /* m/N */
+} vbix_receptance;
+
+/* H at f Hz (f >= 0) for a load at x_load and the response at x_obs (m,
+ * on the span); with_tmd = 0 ignores the TMDs. */
+int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, vbix_receptance *h,
+		vbix_error *err);
+
+/* H at the n frequencies f[i] into h[i]. */
+int vbix_frf(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
+	     vbix_receptance *h, vbix_error *err);
+
+/* The local maxima of |H| on the grid f[0..n) (ascending), each refined by
+ * golden-section search between its neighbours, in ascending frequency, at
+ * most max of them into peaks (f Hz, amp = |H| m/N); returns how many, or
+ * -1 with err set. */
+int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
+		   vbix_peak_found *peaks, int max, vbix_error *err);
+
 #endif

@@ -1,0 +1,166 @@
+/* Frequency response of the beam with its TMDs (docs/physics.md,
+ * frequency response): the receptance from the modes kept and the TMD
+ * equations, one small complex solve per frequency. */
+#include "vbix.h"
+
+#include <complex.h>
+#undef I /* vbix_params has a field I; write _Complex_I */
+#include <math.h>
+#include <string.h>
+
+#define GOLDEN_ITERATIONS 80
+
+/* Solves a x = b (n x n, row-major, destroyed; x left in b) by Gaussian
+ * elimination with partial pivoting; 1 when singular. */
+static int complex_solve(int n, double complex *a, double complex *b)
+{
+	for (int c = 0; c < n; c++) {
+		int piv = c;
+		for (int r = c + 1; r < n; r++)
+			if (cabs(a[r * n + c]) > cabs(a[piv * n + c]))
+				piv = r;
+		if (!(cabs(a[piv * n + c]) > 0))
+			return 1;
+		if (piv != c) {
+			for (int k = 0; k < n; k++) {
+				double complex t = a[c * n + k];
+				a[c * n + k] = a[piv * n + k];
+				a[piv * n + k] = t;
+			}
+			double complex t = b[c];
+			b[c] = b[piv];
+			b[piv] = t;
+		}
+		for (int r = c + 1; r < n; r++) {
+			double complex f = a[r * n + c] / a[c * n + c];
+			if (f == 0)
+				continue;
+			for (int k = c; k < n; k++)
+				a[r * n + k] -= f * a[c * n + k];
+			b[r] -= f * b[c];
+		}
+	}
+	for (int r = n - 1; r >= 0; r--) {
+		double complex s = b[r];
+		for (int k = r + 1; k < n; k++)
+			s -= a[r * n + k] * b[k];
+		b[r] = s / a[r * n + r];
+	}
+	return 0;
+}
+
+static double shape(const vbix_model *m, int j, double x)
+{
+	double d[4];
+	vbix_model_shape(m, j, x, d);
+	return d[0];
+}
+
+static int check_point(const vbix_model *m, const char *what, double x, vbix_error *err)
+{
+	double L = vbix_model_params(m)->L;
+	if (!(x >= 0 && x <= L))
+		return vbix_fail(err, VBIX_EINPUT, "frf: %s = %g m: must be on the span [0, %g] m", what, x, L);
+	return VBIX_OK;
+}
+
+int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, vbix_receptance *h,
+		vbix_error *err)
+{
+	int rc;
+	if ((rc = check_point(m, "x_obs", x_obs, err)) || (rc = check_point(m, "x_load", x_load, err)))
+		return rc;
+	if (!(f >= 0 && isfinite(f)))
+		return vbix_fail(err, VBIX_EINPUT, "frf: frequency %g Hz: must be finite and >= 0", f);
+	const int n = vbix_model_nmodes(m), nt = with_tmd ? vbix_model_ntmd(m) : 0;
+	const double zeta = vbix_model_params(m)->zeta, w = 2 * M_PI * f;
+	double complex a[VBIX_MAX_MODES * VBIX_MAX_MODES], b[VBIX_MAX_MODES];
+	memset(a, 0, sizeof a);
+	for (int j = 0; j < n; j++) {
+		const vbix_mode_info *mo = vbix_model_mode(m, j);
+		a[j * n + j] = mo->modal_mass * (mo->omega * mo->omega - w * w + 2 * _Complex_I * zeta * mo->omega * w);
+		b[j] = shape(m, j, x_load);
+	}
+	for (int i = 0; i < nt; i++) {
+		const vbix_tmd_info *t = vbix_model_tmd(m, i);
+		double complex s = t->k + _Complex_I * w * t->c, den = s - w * w * t->mass;
+		if (!(cabs(den) > 0))
+			return vbix_fail(err, VBIX_ENUMERIC, "frf: TMD %d is undamped and resonant at f = %g Hz", i + 1,
+					 f);
+		double complex dyn = w * w * t->mass * s / den; /* the TMD's force per unit beam deflection */
+		double phi[VBIX_MAX_MODES];
+		for (int j = 0; j < n; j++)
+			phi[j] = shape(m, j, t->x);
+		for (int r = 0; r < n; r++)
+			for (int c = 0; c < n; c++)
+				a[r * n + c] -= dyn * phi[r] * phi[c];
+	}
+	if (complex_solve(n, a, b))
+		return vbix_fail(err, VBIX_ENUMERIC, "frf: singular at f = %g Hz (an undamped resonance: give "
+				 "bridge.zeta > 0 or another frequency)", f);
+	double complex hw = 0;
+	for (int j = 0; j < n; j++)
+		hw += shape(m, j, x_obs) * b[j];
+	h->re = creal(hw);
+	h->im = cimag(hw);
+	return VBIX_OK;
+}
+
+int vbix_frf(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
+	     vbix_receptance *h, vbix_error *err)
+{
+	for (size_t i = 0; i < n; i++) {
+		int rc = vbix_frf_at(m, with_tmd, x_obs, x_load, f[i], &h[i], err);
+		if (rc)
+			return rc;
+	}
+	return VBIX_OK;
+}
+
+/* |H| at f, or -1 on an error (err set). */
+static double magnitude(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, int *rc,
+			vbix_error *err)
+{
+	vbix_receptance h;
+	*rc = vbix_frf_at(m, with_tmd, x_obs, x_load, f, &h, err);
+	return *rc ? -1.0 : hypot(h.re, h.im);
+}
+
+int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
+		   vbix_peak_found *peaks, int max, vbix_error *err)
+{
+	const double g = 0.5 * (sqrt(5.0) - 1.0);
+	int np = 0, rc = 0;
+	double prev = -1, cur = -1, next;
+	for (size_t k = 0; k < n && np < max; k++) {
+		if (k > 0 && !(f[k] > f[k - 1]))
+			return vbix_fail(err, VBIX_EINPUT, "frf: the frequencies must ascend (f[%zu] = %g Hz after %g Hz)",
+					 k, f[k], f[k - 1]), -1;
+		next = magnitude(m, with_tmd, x_obs, x_load, f[k], &rc, err);
+		if (rc)
+			return -1;
+		if (k >= 2 && cur > prev && cur >= next) {
+			double lo = f[k - 2], hi = f[k];
+			double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+			double m1 = magnitude(m, with_tmd, x_obs, x_load, x1, &rc, err), m2 = -1;
+			if (!rc)
+				m2 = magnitude(m, with_tmd, x_obs, x_load, x2, &rc, err);
+			for (int it = 0; !rc && it < GOLDEN_ITERATIONS; it++) {
+				if (m1 > m2) {
+					hi = x2, x2 = x1, m2 = m1, x1 = hi - g * (hi - lo);
+					m1 = magnitude(m, with_tmd, x_obs, x_load, x1, &rc, err);
+				} else {
+					lo = x1, x1 = x2, m1 = m2, x2 = lo + g * (hi - lo);
+					m2 = magnitude(m, with_tmd, x_obs, x_load, x2, &rc, err);
+				}
+			}
+			if (rc)
+				return -1;
+			peaks[np].f = m1 > m2 ? x1 : x2;
+			peaks[np++].amp = fmax(m1, m2);
+		}
+		prev = cur;
+		cur = next;
+	}
+	return np;
+}
