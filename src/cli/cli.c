@@ -297,6 +297,8 @@ void cli_usage(FILE *f)
 		"  vbix plot   [PRESET] [--set ...] --what QUANTITY --out FILE.(png|svg|pdf|txt)\n"
 		"  vbix road   [PRESET] [--set ...] [--csv FILE] [--plot FILE.(png|svg|pdf|txt)]\n"
 		"              the road profile (road.class, road.seed, road.file): summary, CSV, plot\n"
+		"  vbix driveby [PRESET] [--set ...] [--seeds N] [--json | --csv FILE]  the vehicle as a sensor\n"
+		"  vbix frf    [PRESET] [--set ...] [--from F --to F --load X] [--json | --csv FILE]  receptance\n"
 		"  vbix script FILE.lua [--set NAME=VALUE]... [-- ARGS...]\n"
 		"  vbix params [--markdown]  every parameter: key, unit, default, range, description\n"
 		"  vbix --help | --version\n"

@@ -106,7 +106,9 @@ static double at(const vbix_history *h, size_t i, int c)
  * beyond static e = y_w - u_c obeys c_w e' + k_w e = -g with
  * g = m_b y_b'' + m_w y_w'' (the wheel's equation with the suspension force
  * -m_b y_b''). c_w = 0: e = -g / k_w. Otherwise e is integrated exactly for
- * g linear between rows, from e = 0 at rest. */
+ * g linear between rows, from the quasi-static e = -g / k_w at the first
+ * row (exact at rest; after a run-up on a rough road the start is
+ * forgotten within a few c_w / k_w). */
 static void contact_response(const vbix_params *p, const vbix_history *h, double *uc)
 {
 	int ct = vbix_history_col(h, "t"), cy = vbix_history_col(h, "wheel_disp"),
@@ -114,7 +116,7 @@ static void contact_response(const vbix_params *p, const vbix_history *h, double
 	double e = 0.0, g_prev = 0.0;
 	for (size_t i = 0; i < h->nrows; i++) {
 		double g = p->mb * at(h, i, cab) + p->mw * at(h, i, caw);
-		if (p->cw <= 0) {
+		if (p->cw <= 0 || i == 0) {
 			e = -g / p->kw;
 		} else if (i > 0) {
 			double lam = p->kw / p->cw, step = at(h, i, ct) - at(h, i - 1, ct), x = lam * step;
@@ -197,7 +199,8 @@ static int fill_record(const vbix_model *m, const vbix_history *h, vbix_driveby 
 			return rc;
 		d->w_c[k] = w;
 		d->r_c[k] = -elev;
-		d->contact_error = fmax(d->contact_error, fabs(uc[i] - w + elev));
+		if (d->t[k] - at(h, 0, ct) >= 5 * p->cw / p->kw) /* the filter's start forgotten */
+			d->contact_error = fmax(d->contact_error, fabs(uc[i] - w + elev));
 		d->contact_peak = fmax(d->contact_peak, fabs(w - elev));
 	}
 	d->n = n;

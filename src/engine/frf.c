@@ -6,6 +6,7 @@
 #include <complex.h>
 #undef I /* vbix_params has a field I; write _Complex_I */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define GOLDEN_ITERATIONS 80
@@ -163,4 +164,75 @@ int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_loa
 		cur = next;
 	}
 	return np;
+}
+
+const char *const vbix_frf_case_names[] = {"intact", "intact_tmd", "damaged", "damaged_tmd", NULL};
+
+void vbix_frf_set_free(vbix_frf_set *s)
+{
+	free(s->f);
+	for (int c = 0; c < VBIX_FRF_NCASES; c++)
+		s->h[c] = NULL;
+	s->f = NULL;
+}
+
+/* One case of s on model m into the slots of case c. */
+static int frf_case(const vbix_model *m, int with_tmd, int c, vbix_frf_set *s, vbix_error *err)
+{
+	vbix_receptance h0;
+	int rc = vbix_frf(m, with_tmd, s->x_obs, s->x_load, s->f, s->n, s->h[c], err);
+	if (!rc)
+		rc = vbix_frf_at(m, with_tmd, s->x_obs, s->x_load, 0.0, &h0, err);
+	if (rc)
+		return rc;
+	s->static_h[c] = h0.re;
+	s->npeaks[c] = vbix_frf_peaks(m, with_tmd, s->x_obs, s->x_load, s->f, s->n, s->peaks[c], VBIX_FRF_MAX_PEAKS,
+				      err);
+	s->has[c] = 1;
+	return s->npeaks[c] < 0 ? err->code : VBIX_OK;
+}
+
+int vbix_frf_set_run(const vbix_model *m, double x_obs, double x_load, double f_from, double f_to, size_t n,
+		     vbix_frf_set *s, vbix_error *err)
+{
+	memset(s, 0, sizeof *s);
+	if (!(f_from >= 0 && isfinite(f_from)) || !(f_to > f_from && isfinite(f_to)))
+		return vbix_fail(err, VBIX_EINPUT, "frf: frequency range %g .. %g Hz: need 0 <= from < to, finite",
+				 f_from, f_to);
+	if (n < 2 || n > VBIX_FRF_MAX_POINTS)
+		return vbix_fail(err, VBIX_EINPUT, "frf: %zu frequencies: allowed 2..%d", n, VBIX_FRF_MAX_POINTS);
+	int rc;
+	if ((rc = check_point(m, "x_obs", x_obs, err)) || (rc = check_point(m, "x_load", x_load, err)))
+		return rc;
+	s->x_obs = x_obs;
+	s->x_load = x_load;
+	s->n = n;
+	s->f = malloc(n * (sizeof *s->f + VBIX_FRF_NCASES * sizeof(vbix_receptance)));
+	if (!s->f)
+		return vbix_fail(err, VBIX_ENOMEM, "frf: out of memory for %zu frequencies", n);
+	for (size_t i = 0; i < n; i++)
+		s->f[i] = f_from + (f_to - f_from) * (double)i / (double)(n - 1);
+	for (int c = 0; c < VBIX_FRF_NCASES; c++)
+		s->h[c] = (vbix_receptance *)(void *)(s->f + n) + (size_t)c * n;
+	vbix_params p = *vbix_model_params(m);
+	for (int k = 0; k < VBIX_MAX_CRACKS; k++)
+		p.crack[k].depth = 0.0;
+	vbix_model *intact = NULL;
+	int tmd = vbix_model_ntmd(m) > 0;
+	rc = vbix_model_new(&p, &intact, err);
+	if (!rc)
+		rc = frf_case(intact, 0, VBIX_FRF_INTACT, s, err);
+	if (!rc && tmd)
+		rc = frf_case(intact, 1, VBIX_FRF_INTACT_TMD, s, err);
+	if (!rc)
+		rc = frf_case(m, 0, VBIX_FRF_DAMAGED, s, err);
+	if (!rc && tmd)
+		rc = frf_case(m, 1, VBIX_FRF_DAMAGED_TMD, s, err);
+	vbix_model_free(intact);
+	for (int c = 0; c < VBIX_FRF_NCASES; c++)
+		if (!s->has[c])
+			s->h[c] = NULL;
+	if (rc)
+		vbix_frf_set_free(s);
+	return rc;
 }

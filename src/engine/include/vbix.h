@@ -875,7 +875,7 @@ typedef struct {
 	double *sig[VBIX_DB_NSIGNAL];  /* n each */
 	double *w_c;                   /* m, beam deflection under the wheel (from the modes), n */
 	double *r_c;                   /* m, road displacement under the wheel (positive down), n */
-	double contact_error;          /* m, max |u_c - (w_c + r_c)|: how well u_c was recovered */
+	double contact_error;          /* m, max |u_c - (w_c + r_c)| after 5 c_w / k_w: how well u_c was recovered */
 	double contact_peak;           /* m, max |w_c + r_c| */
 	vbix_spectrum spec[VBIX_DB_NSIGNAL];
 	/* expected peaks, Hz */
@@ -951,5 +951,34 @@ int vbix_frf(const vbix_model *m, int with_tmd, double x_obs, double x_load, con
  * -1 with err set. */
 int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
 		   vbix_peak_found *peaks, int max, vbix_error *err);
+
+/* The four receptances a front-end overlays: the intact beam (every crack
+ * depth 0) and the model's beam, each without and with its TMDs. */
+enum vbix_frf_case { VBIX_FRF_INTACT, VBIX_FRF_INTACT_TMD, VBIX_FRF_DAMAGED, VBIX_FRF_DAMAGED_TMD, VBIX_FRF_NCASES };
+
+/* Case names in enum order: "intact", "intact_tmd", "damaged", "damaged_tmd". */
+extern const char *const vbix_frf_case_names[];
+
+#define VBIX_FRF_MAX_PEAKS 8
+#define VBIX_FRF_MAX_POINTS 1000000
+
+typedef struct {
+	double x_obs, x_load; /* m */
+	size_t n;             /* frequencies */
+	double *f;            /* Hz, n of them, equally spaced */
+	int has[VBIX_FRF_NCASES];                 /* 0 for the TMD cases of a model without TMD */
+	vbix_receptance *h[VBIX_FRF_NCASES];      /* m/N, n each (NULL when !has) */
+	double static_h[VBIX_FRF_NCASES];         /* m/N, H at 0 Hz */
+	vbix_peak_found peaks[VBIX_FRF_NCASES][VBIX_FRF_MAX_PEAKS]; /* ascending in f */
+	int npeaks[VBIX_FRF_NCASES];
+} vbix_frf_set;
+
+/* The four cases on n (2..VBIX_FRF_MAX_POINTS) frequencies from f_from to
+ * f_to Hz (0 <= f_from < f_to) with their peaks. Free with vbix_frf_set_free. */
+int vbix_frf_set_run(const vbix_model *m, double x_obs, double x_load, double f_from, double f_to, size_t n,
+		     vbix_frf_set *s, vbix_error *err);
+
+/* Releases the arrays of s (harmless twice). */
+void vbix_frf_set_free(vbix_frf_set *s);
 
 #endif
