@@ -52,24 +52,24 @@ int driveby_check(const vbix_model *m, const vbix_driveby_opts *o, vbix_error *e
 	const vbix_params *p = vbix_model_params(m);
 	if (p->vehicle_model != VBIX_VEHICLE_QUARTER_CAR || p->moving_force)
 		return vbix_fail(err, VBIX_EINPUT,
-				 "drive-by: vehicle.model = %s%s: the vehicle as a sensor needs the quarter car "
+				 "vehicle.model = %s%s: the vehicle as a sensor needs the quarter car "
 				 "(vehicle.model = quarter_car, vehicle.moving_force = off)",
 				 p->vehicle_model == VBIX_VEHICLE_QUARTER_CAR ? "quarter_car" : "another model",
 				 p->moving_force ? " with vehicle.moving_force = on" : "");
 	if (o->signal < 0 || o->signal >= VBIX_DB_NSIGNAL)
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: signal %d: allowed body_acc|wheel_acc|contact_disp|"
+		return vbix_fail(err, VBIX_EINPUT, "signal %d: allowed body_acc|wheel_acc|contact_disp|"
 				 "contact_acc", o->signal);
 	if (o->spectrum.window < 0 || o->spectrum.window > VBIX_WINDOW_HAMMING)
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: window %d: allowed hann|rect|hamming",
+		return vbix_fail(err, VBIX_EINPUT, "window %d: allowed hann|rect|hamming",
 				 o->spectrum.window);
 	if (o->spectrum.pad < 1 || o->spectrum.pad > 64)
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: zero padding %d: allowed 1..64", o->spectrum.pad);
+		return vbix_fail(err, VBIX_EINPUT, "zero padding %d: allowed 1..64", o->spectrum.pad);
 	int lo = !isnan(o->f_lo), hi = !isnan(o->f_hi);
 	if ((lo && !(o->f_lo >= 0 && isfinite(o->f_lo))) || (hi && !(o->f_hi > 0 && isfinite(o->f_hi))))
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: band [%g, %g] Hz: each end must be a finite "
+		return vbix_fail(err, VBIX_EINPUT, "band [%g, %g] Hz: each end must be a finite "
 				 "frequency >= 0", o->f_lo, o->f_hi);
 	if (lo && hi && !(o->f_lo < o->f_hi))
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: band [%g, %g] Hz: need f_lo < f_hi", o->f_lo,
+		return vbix_fail(err, VBIX_EINPUT, "band [%g, %g] Hz: need f_lo < f_hi", o->f_lo,
 				 o->f_hi);
 	return VBIX_OK;
 }
@@ -89,7 +89,7 @@ int driveby_model(const vbix_model *m, const vbix_params *p, vbix_model **out, v
 		if (!(fabs(d[0]) > 1e-9)) {
 			vbix_model_free(*out);
 			*out = NULL;
-			return vbix_fail(err, VBIX_ENUMERIC, "drive-by: mode %d has a node at x = %g m", j + 1,
+			return vbix_fail(err, VBIX_ENUMERIC, "mode %d has a node at x = %g m", j + 1,
 					 q.x_obs);
 		}
 	}
@@ -152,13 +152,13 @@ static int fill_record(const vbix_model *m, const vbix_history *h, vbix_driveby 
 	const vbix_params *p = vbix_model_params(m);
 	size_t first, last;
 	if (!span_rows(h, p->L, &first, &last))
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: fewer than 4 samples with the vehicle on the span "
+		return vbix_fail(err, VBIX_EINPUT, "fewer than 4 samples with the vehicle on the span "
 				 "(sim.dt = %g s)", vbix_model_dt(m));
 	size_t n = last - first + 1, nall = h->nrows;
 	/* t, x_v, 4 signals, w_c, r_c; and u_c over the whole history */
 	d->t = malloc((8 * n + nall) * sizeof *d->t);
 	if (!d->t)
-		return vbix_fail(err, VBIX_ENOMEM, "drive-by: out of memory for %zu samples", n);
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu samples", n);
 	d->x_v = d->t + n;
 	for (int s = 0; s < VBIX_DB_NSIGNAL; s++)
 		d->sig[s] = d->t + (2 + (size_t)s) * n;
@@ -230,7 +230,7 @@ static int analyse(const vbix_model *m, const vbix_driveby_opts *o, vbix_driveby
 	d->f_lo = isnan(o->f_lo) ? 0.6 * d->f_intact : o->f_lo;
 	d->f_hi = isnan(o->f_hi) ? 1.4 * d->f_intact : o->f_hi;
 	if (!(d->f_lo < d->f_hi))
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: band [%g, %g] Hz: need f_lo < f_hi", d->f_lo, d->f_hi);
+		return vbix_fail(err, VBIX_EINPUT, "band [%g, %g] Hz: need f_lo < f_hi", d->f_lo, d->f_hi);
 	vbix_spectrum_peak(&d->spec[o->signal], d->f_lo, d->f_hi, &d->id);
 	return VBIX_OK;
 }

@@ -86,7 +86,7 @@ static int stat_of(const double *x, int n, vbix_stat *st, vbix_error *err)
 {
 	double *v = malloc((size_t)n * sizeof *v);
 	if (!v)
-		return vbix_fail(err, VBIX_ENOMEM, "drive-by: out of memory");
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory");
 	size_t k = 0;
 	for (int i = 0; i < n; i++)
 		if (isfinite(x[i]))
@@ -132,7 +132,7 @@ int vbix_driveby_damage_run(const vbix_model *m, const vbix_driveby_opts *o, int
 	if (rc)
 		return rc;
 	if (nseeds < 1 || nseeds > MAX_SEEDS)
-		return vbix_fail(err, VBIX_EINPUT, "drive-by: %d road seeds: allowed 1..%d", nseeds, MAX_SEEDS);
+		return vbix_fail(err, VBIX_EINPUT, "%d road seeds: allowed 1..%d", nseeds, MAX_SEEDS);
 	vbix_road_summary road;
 	vbix_model_road_summary(m, &road);
 	if (!road.rough || road.from_file)
@@ -147,7 +147,7 @@ int vbix_driveby_damage_run(const vbix_model *m, const vbix_driveby_opts *o, int
 	out->f_healthy = malloc(3 * (size_t)nseeds * sizeof *out->f_healthy);
 	if (!out->seed || !out->f_healthy) {
 		vbix_driveby_damage_free(out);
-		return vbix_fail(err, VBIX_ENOMEM, "drive-by: out of memory for %d seeds", nseeds);
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %d seeds", nseeds);
 	}
 	out->f_damaged = out->f_healthy + nseeds;
 	out->shift = out->f_damaged + nseeds;

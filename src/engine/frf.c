@@ -61,7 +61,7 @@ static int check_point(const vbix_model *m, const char *what, double x, vbix_err
 {
 	double L = vbix_model_params(m)->L;
 	if (!(x >= 0 && x <= L))
-		return vbix_fail(err, VBIX_EINPUT, "frf: %s = %g m: must be on the span [0, %g] m", what, x, L);
+		return vbix_fail(err, VBIX_EINPUT, "%s = %g m: must be on the span [0, %g] m", what, x, L);
 	return VBIX_OK;
 }
 
@@ -72,7 +72,7 @@ int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, 
 	if ((rc = check_point(m, "x_obs", x_obs, err)) || (rc = check_point(m, "x_load", x_load, err)))
 		return rc;
 	if (!(f >= 0 && isfinite(f)))
-		return vbix_fail(err, VBIX_EINPUT, "frf: frequency %g Hz: must be finite and >= 0", f);
+		return vbix_fail(err, VBIX_EINPUT, "frequency %g Hz: must be finite and >= 0", f);
 	const int n = vbix_model_nmodes(m), nt = with_tmd ? vbix_model_ntmd(m) : 0;
 	const double zeta = vbix_model_params(m)->zeta, w = 2 * M_PI * f;
 	double complex a[VBIX_MAX_MODES * VBIX_MAX_MODES], b[VBIX_MAX_MODES];
@@ -86,7 +86,7 @@ int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, 
 		const vbix_tmd_info *t = vbix_model_tmd(m, i);
 		double complex s = t->k + _Complex_I * w * t->c, den = s - w * w * t->mass;
 		if (!(cabs(den) > 0))
-			return vbix_fail(err, VBIX_ENUMERIC, "frf: TMD %d is undamped and resonant at f = %g Hz", i + 1,
+			return vbix_fail(err, VBIX_ENUMERIC, "TMD %d is undamped and resonant at f = %g Hz", i + 1,
 					 f);
 		double complex dyn = w * w * t->mass * s / den; /* the TMD's force per unit beam deflection */
 		double phi[VBIX_MAX_MODES];
@@ -97,7 +97,7 @@ int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, 
 				a[r * n + c] -= dyn * phi[r] * phi[c];
 	}
 	if (complex_solve(n, a, b))
-		return vbix_fail(err, VBIX_ENUMERIC, "frf: singular at f = %g Hz (an undamped resonance: give "
+		return vbix_fail(err, VBIX_ENUMERIC, "singular at f = %g Hz (an undamped resonance: give "
 				 "bridge.zeta > 0 or another frequency)", f);
 	double complex hw = 0;
 	for (int j = 0; j < n; j++)
@@ -135,7 +135,7 @@ int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_loa
 	double prev = -1, cur = -1, next;
 	for (size_t k = 0; k < n && np < max; k++) {
 		if (k > 0 && !(f[k] > f[k - 1]))
-			return vbix_fail(err, VBIX_EINPUT, "frf: the frequencies must ascend (f[%zu] = %g Hz after %g Hz)",
+			return vbix_fail(err, VBIX_EINPUT, "the frequencies must ascend (f[%zu] = %g Hz after %g Hz)",
 					 k, f[k], f[k - 1]), -1;
 		next = magnitude(m, with_tmd, x_obs, x_load, f[k], &rc, err);
 		if (rc)
@@ -197,10 +197,10 @@ int vbix_frf_set_run(const vbix_model *m, double x_obs, double x_load, double f_
 {
 	memset(s, 0, sizeof *s);
 	if (!(f_from >= 0 && isfinite(f_from)) || !(f_to > f_from && isfinite(f_to)))
-		return vbix_fail(err, VBIX_EINPUT, "frf: frequency range %g .. %g Hz: need 0 <= from < to, finite",
+		return vbix_fail(err, VBIX_EINPUT, "frequency range %g .. %g Hz: need 0 <= from < to, finite",
 				 f_from, f_to);
 	if (n < 2 || n > VBIX_FRF_MAX_POINTS)
-		return vbix_fail(err, VBIX_EINPUT, "frf: %zu frequencies: allowed 2..%d", n, VBIX_FRF_MAX_POINTS);
+		return vbix_fail(err, VBIX_EINPUT, "%zu frequencies: allowed 2..%d", n, VBIX_FRF_MAX_POINTS);
 	int rc;
 	if ((rc = check_point(m, "x_obs", x_obs, err)) || (rc = check_point(m, "x_load", x_load, err)))
 		return rc;
@@ -209,7 +209,7 @@ int vbix_frf_set_run(const vbix_model *m, double x_obs, double x_load, double f_
 	s->n = n;
 	s->f = malloc(n * (sizeof *s->f + VBIX_FRF_NCASES * sizeof(vbix_receptance)));
 	if (!s->f)
-		return vbix_fail(err, VBIX_ENOMEM, "frf: out of memory for %zu frequencies", n);
+		return vbix_fail(err, VBIX_ENOMEM, "out of memory for %zu frequencies", n);
 	for (size_t i = 0; i < n; i++)
 		s->f[i] = f_from + (f_to - f_from) * (double)i / (double)(n - 1);
 	for (int c = 0; c < VBIX_FRF_NCASES; c++)

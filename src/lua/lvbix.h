@@ -138,6 +138,11 @@ int vbl_sweep(lua_State *L);
  * the output directory, into p; raises fname: message. */
 void vbl_load_preset(lua_State *L, const char *name, vbix_params *p, const char *fname);
 
+/* ---- lvbix_driveby.c: m:driveby{...}, m:frf{...} ---- */
+
+int vbl_driveby(lua_State *L);
+int vbl_frf(lua_State *L);
+
 /* ---- lvbix_out.c: output files and plots ---- */
 
 int vbl_write_csv(lua_State *L);

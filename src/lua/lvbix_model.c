@@ -583,6 +583,8 @@ void vbl_model_register(lua_State *L)
 		{"simulate", m_simulate},
 		{"envelope", m_envelope},
 		{"sweep", vbl_sweep},
+		{"driveby", vbl_driveby},
+		{"frf", vbl_frf},
 		{NULL, NULL},
 	};
 	luaL_newmetatable(L, VBL_MODEL_MT);
