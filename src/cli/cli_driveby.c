@@ -1,4 +1,4 @@
-/* `vbix driveby`: the vehicle as a sensor (docs/physics.md, drive-by): the
+/* `vbix driveby`: the vehicle as a sensor (docs/physics.md §13.1): the
  * spectra of its signals over the passage, the expected and found peaks,
  * the identified bridge frequency and the damage indicator over seeds. */
 #include <math.h>

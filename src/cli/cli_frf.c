@@ -1,6 +1,6 @@
 /* `vbix frf`: the receptance and accelerance at sim.x_obs for a harmonic
  * unit load, of the intact and the model's beam, each without and with its
- * TMDs (docs/physics.md, frequency response). */
+ * TMDs (docs/physics.md §13.2). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* Drive-by monitoring (docs/physics.md, drive-by): one passage of the
+/* Drive-by monitoring (docs/physics.md §13.1): one passage of the
  * quarter car, its signals while it is on the span, their spectra, the
  * expected peaks and the bridge frequency identified from a peak. The
  * Monte Carlo over road seeds is in driveby_damage.c. */

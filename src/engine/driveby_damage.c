@@ -1,4 +1,4 @@
-/* The drive-by damage indicator (docs/physics.md, drive-by): for each road
+/* The drive-by damage indicator (docs/physics.md §13.1): for each road
  * seed the bridge frequency identified from a passage over the healthy beam
  * and over the model's (cracked) beam on the same road, their change, and
  * its statistics over the seeds (vbix_stat_compute, as vbix stats).

@@ -124,6 +124,10 @@ static double magnitude(const vbix_model *m, int with_tmd, double x_obs, double 
 {
 	vbix_receptance h;
 	*rc = vbix_frf_at(m, with_tmd, x_obs, x_load, f, &h, err);
+	if (*rc == VBIX_ENUMERIC) { /* exactly at an undamped resonance */
+		*rc = VBIX_OK;
+		return INFINITY;
+	}
 	return *rc ? -1.0 : hypot(h.re, h.im);
 }
 
@@ -180,7 +184,14 @@ void vbix_frf_set_free(vbix_frf_set *s)
 static int frf_case(const vbix_model *m, int with_tmd, int c, vbix_frf_set *s, vbix_error *err)
 {
 	vbix_receptance h0;
-	int rc = vbix_frf(m, with_tmd, s->x_obs, s->x_load, s->f, s->n, s->h[c], err);
+	int rc = VBIX_OK;
+	/* an undamped beam's exact resonance on the grid: infinite, not an error */
+	for (size_t i = 0; i < s->n && !rc; i++)
+		if ((rc = vbix_frf_at(m, with_tmd, s->x_obs, s->x_load, s->f[i], &s->h[c][i], err)) == VBIX_ENUMERIC) {
+			s->h[c][i].re = INFINITY;
+			s->h[c][i].im = 0.0;
+			rc = VBIX_OK;
+		}
 	if (!rc)
 		rc = vbix_frf_at(m, with_tmd, s->x_obs, s->x_load, 0.0, &h0, err);
 	if (rc)

@@ -183,3 +183,6 @@ foreach(part classes truck5 envelope)
            COMMAND ${VBIX_BIN} script --trust ${LUA_T}/test_studies.lua -- ${VBIX_BIN} ${CMAKE_SOURCE_DIR}/scripts ${LUA_T} ${LUA_W} ${part}
            WORKING_DIRECTORY ${LUA_W})
 endforeach()
+
+# m:driveby{} and m:frf{}
+lua_expect(lua_driveby_frf 0 "^lua driveby/frf ok" -- ${VBIX_BIN} script ${LUA_T}/test_driveby.lua)

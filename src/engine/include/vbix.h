@@ -785,7 +785,7 @@ void vbix_stats_free(vbix_stats *s);
 
 /* ---- spectra ---- */
 
-/* Amplitude spectra of sampled signals (docs/physics.md, drive-by): the
+/* Amplitude spectra of sampled signals (docs/physics.md §13.1): the
  * mean removed, a window, zero padding to a power of two, a radix-2 FFT,
  * single-sided and divided by the window's coherent gain, so a sinusoid of
  * amplitude A gives a peak of height A. */
@@ -837,7 +837,7 @@ int vbix_spectrum_peak(const vbix_spectrum *s, double f_lo, double f_hi, vbix_pe
 
 /* ---- drive-by monitoring ---- */
 
-/* The vehicle as a sensor (docs/physics.md, drive-by): the spectra of the
+/* The vehicle as a sensor (docs/physics.md §13.1): the spectra of the
  * quarter car's body and wheel accelerations while it is on the span, and
  * of the contact-point response u_c recovered from them, with the expected
  * peaks; the bridge frequency identified from a peak; the damage indicator
@@ -928,7 +928,7 @@ void vbix_driveby_damage_free(vbix_driveby_damage *d);
 
 /* The receptance H(x_obs, x_load, f) = w(x_obs) / F of the beam under a
  * harmonic force F e^{i 2 pi f t} at x_load, exact from the modes kept and
- * the TMD equations (docs/physics.md, frequency response):
+ * the TMD equations (docs/physics.md §13.2):
  * [diag(M_j (omega_j^2 - omega^2 + 2 i zeta omega_j omega)) - sum_i D_i phi_i phi_i^T] q = Phi(x_load),
  * D_i = omega^2 m_i s_i / (s_i - omega^2 m_i), s_i = k_i + i omega c_i. */
 
@@ -946,7 +946,8 @@ int vbix_frf(const vbix_model *m, int with_tmd, double x_obs, double x_load, con
 	     vbix_receptance *h, vbix_error *err);
 
 /* The local maxima of |H| on the grid f[0..n) (ascending), each refined by
- * golden-section search between its neighbours, in ascending frequency, at
+ * golden-section search between its neighbours (|H| = inf exactly at an
+ * undamped resonance), in ascending frequency, at
  * most max of them into peaks (f Hz, amp = |H| m/N); returns how many, or
  * -1 with err set. */
 int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
@@ -974,7 +975,8 @@ typedef struct {
 } vbix_frf_set;
 
 /* The four cases on n (2..VBIX_FRF_MAX_POINTS) frequencies from f_from to
- * f_to Hz (0 <= f_from < f_to) with their peaks. Free with vbix_frf_set_free. */
+ * f_to Hz (0 <= f_from < f_to) with their peaks; an undamped resonance met
+ * exactly on the grid gives re = +inf there. Free with vbix_frf_set_free. */
 int vbix_frf_set_run(const vbix_model *m, double x_obs, double x_load, double f_from, double f_to, size_t n,
 		     vbix_frf_set *s, vbix_error *err);
 
