@@ -27,6 +27,12 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   check_ipo_supported(RESULT VBIX_IPO OUTPUT VBIX_IPO_WHY LANGUAGES C)
   if(VBIX_IPO)
     set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    # fat objects: the test programs (tests/CMakeLists.txt) link the
+    # libraries' ordinary code instead of each redoing the whole link-time
+    # optimisation (the build's longest part); vbix and the bench keep LTO
+    if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-ffat-lto-objects)
+    endif()
   endif()
 endif()
 

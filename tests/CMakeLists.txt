@@ -1,6 +1,12 @@
 # Engine and CLI tests (tests/test_*.c are plain C programs that print
 # "N passed, M failed" and exit non-zero on any failure).
 set(VBIX_BIN $<TARGET_FILE:vbix>)
+# linked without LTO from the libraries' fat objects (CMakeLists.txt): the
+# program under test is vbix itself for the CLI, Lua and explorer suites
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+if(VBIX_IPO AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_link_options(-fno-lto) # else the linker plugin still redoes LTO
+endif()
 
 file(GLOB VBIX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${VBIX_UNIT_TESTS})
