@@ -222,9 +222,14 @@ int ui_presets_key(tui_ui *u, int ch)
 {
 	if (!menu_key(u, ch, &u->preset_sel, u->npresets))
 		return UI_DONE;
+	return ui_load_preset(u, u->presets[u->preset_sel]);
+}
+
+/* Loads preset name as the case (see ui.h). */
+int ui_load_preset(tui_ui *u, const char *name)
+{
 	vbix_params p;
 	vbix_error err;
-	const char *name = u->presets[u->preset_sel];
 	if (preset_load(name, &p, &err) || tui_app_load_preset(u->app, name, &p, &err)) {
 		ui_say(u, UI_MSG_ERROR, "preset %s: %s", name, err.msg);
 		return UI_DONE;

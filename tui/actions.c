@@ -78,6 +78,8 @@ static int plot_handler(tui_ui *u, enum tui_action act)
 	int count = u->count ? u->count : 1;
 	if (u->app->view == TUI_VIEW_MOMENT_ENV || u->app->view == TUI_VIEW_SHEAR_ENV)
 		return envelope_handler(u, act);
+	if (u->app->view >= TUI_VIEW_CROSSING)
+		return ui_view_handler(u, act);
 	switch (act) {
 	case TUI_A_UP:
 	case TUI_A_DOWN:
@@ -125,14 +127,17 @@ static int log_handler(tui_ui *u, enum tui_action act)
 	return UI_DONE | UI_REDRAW;
 }
 
-/* The results pane: Up/Down scroll. */
+/* The results pane: Up/Down select a line (the pane scrolls to keep it
+ * shown), Enter or i explains it. */
 static int results_handler(tui_ui *u, enum tui_action act)
 {
+	if (act == TUI_A_ENTER || act == TUI_A_EXPLAIN)
+		return ui_explain_selected(u);
 	if (act != TUI_A_UP && act != TUI_A_DOWN)
 		return UI_PASS;
-	u->results_top += act == TUI_A_UP ? -1 : 1;
-	if (u->results_top < 0)
-		u->results_top = 0;
+	u->results_sel += act == TUI_A_UP ? -1 : 1;
+	if (u->results_sel < 0)
+		u->results_sel = 0;
 	return UI_DONE;
 }
 
@@ -184,8 +189,7 @@ static int act_view(tui_ui *u, enum tui_action act)
 	(void)act;
 	u->show_log = 0;
 	u->app->view = (u->app->view + 1) % TUI_NVIEWS;
-	ui_say(u, UI_MSG_INFO, "view: %s", ui_view_name(u->app->view));
-	return UI_DONE | UI_REDRAW;
+	return ui_act_views(u, TUI_A_NONE);
 }
 
 static int act_phase(tui_ui *u, enum tui_action act)
@@ -314,6 +318,17 @@ static const struct {
 	{TUI_A_SCEN_PARAMS, ui_act_scen_params},
 	{TUI_A_SCEN_RUN, ui_act_scen_run},
 	{TUI_A_CANCEL, act_cancel},
+	{TUI_A_VIEW_PREV, ui_act_views},
+	{TUI_A_CROSSING, ui_act_views},
+	{TUI_A_PLAY, ui_act_views},
+	{TUI_A_STEP_FWD, ui_act_views},
+	{TUI_A_STEP_BACK, ui_act_views},
+	{TUI_A_FASTER, ui_act_views},
+	{TUI_A_SLOWER, ui_act_views},
+	{TUI_A_PIN, ui_act_views},
+	{TUI_A_SWAP, ui_act_views},
+	{TUI_A_UNPIN, ui_act_views},
+	{TUI_A_EXPLAIN, ui_act_views},
 };
 
 /* ---- dispatch ---- */
@@ -369,7 +384,17 @@ static int mode_key(tui_ui *u, int ch)
 		return ui_csv_confirm_key(u, ch);
 	switch (u->overlay) {
 	case UI_HELP:
+		if (ch == ' ' || ch == KEY_NPAGE) {
+			u->help_page++; /* wraps to the first page when drawn */
+			return UI_DONE;
+		}
 		u->overlay = UI_NONE;
+		u->help_page = 0;
+		u->sixel_dirty = 1;
+		return UI_DONE;
+	case UI_EXPLAIN:
+		u->overlay = UI_NONE;
+		u->sixel_dirty = 1;
 		return UI_DONE;
 	case UI_PRESETS:
 		return ui_presets_key(u, ch);

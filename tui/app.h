@@ -14,7 +14,15 @@
 
 #define TUI_UNDO_MAX 64
 /* the explorer's own views after plot.h's: the moment and shear envelopes */
-enum { TUI_VIEW_MOMENT_ENV = PLOT_NVIEWS, TUI_VIEW_SHEAR_ENV, TUI_NVIEWS };
+enum {
+	TUI_VIEW_MOMENT_ENV = PLOT_NVIEWS,
+	TUI_VIEW_SHEAR_ENV,
+	TUI_VIEW_CROSSING, /* the crossing, animated (crossing.h) */
+	TUI_VIEW_MODES,    /* mode shapes, intact against cracked (views.h) */
+	TUI_VIEW_ROAD,     /* the road profile */
+	TUI_VIEW_VEHICLE,  /* the vehicle and the vehicle presets */
+	TUI_NVIEWS
+};
 #define TUI_SEED_LAT 1024
 /* Runs of up to this many time steps are computed at once on the key press
  * (about 10 ms for the pakrashi case); longer ones go to a worker thread. */

@@ -70,6 +70,7 @@ static void frame(tui_ui *u)
 	if (u->trace.f)
 		t1 = tui_now_ms();
 	refresh();
+	ui_sixel_flush(u);
 	if (u->trace.f)
 		trace_frame(u, t1 - t0, tui_now_ms() - t1, tui_trace_cpu_ms() - c0);
 }
@@ -156,6 +157,8 @@ int ui_run_loop(tui_ui *u, long max_frames)
 			return 0;
 		if (poll_workers(u) & UI_REDRAW)
 			u->plot_dirty = 1;
+		if (ui_cross_tick(u))
+			u->plot_dirty = 1;
 		draw(u, key_t0);
 		key_t0 = 0;
 		if (max_frames > 0 && ++frames >= max_frames)
@@ -166,7 +169,7 @@ int ui_run_loop(tui_ui *u, long max_frames)
 		int awaited = tui_app_busy(u->app) || tui_app_seeds_busy(u->app) ||
 			      tui_worker_running(&u->app->envjob.w);
 		int busy = u->plot_busy || tui_scenario_running(&u->scen) || ui_exporting(u);
-		timeout(awaited ? 5 : busy ? 50 : 250);
+		timeout(awaited ? 5 : ui_cross_playing(u) ? 30 : busy ? 50 : 250);
 		int ch = getch();
 		if (ch == ERR)
 			continue;

@@ -142,7 +142,11 @@ int cmd_tui(int argc, char **argv)
 	u->zoom = -1;
 	u->debug_timing = debug_timing;
 	char msg[256];
-	if (tui_trace_open(&u->trace, msg, sizeof msg) || screen_begin(&so, &u->caps, msg, sizeof msg)) {
+	u->cross_serial = -1;
+	u->cross_speed = 2; /* a quarter of real time */
+	u->gfx = tui_gfx_choose(getenv("VBIX_GRAPHICS"), 300, msg, sizeof msg);
+	if (u->gfx < 0 || tui_trace_open(&u->trace, msg, sizeof msg) ||
+	    screen_begin(&so, &u->caps, msg, sizeof msg)) {
 		fprintf(stderr, "vbix tui: %s\n", msg);
 		tui_trace_close(&u->trace, tui_now_ms());
 		tui_app_free(app);
@@ -151,9 +155,10 @@ int cmd_tui(int argc, char **argv)
 		return VBIX_EXIT_USAGE;
 	}
 	ui_gp_start(u);
-	ui_say(u, UI_MSG_INFO, "%s",
-	       u->gp ? "Up/Down choose a parameter, +/- change it, ? for help, q quits"
-		     : "no gnuplot: built-in plot (apt-get install gnuplot-nox for better plots)");
+	ui_say(u, UI_MSG_INFO, "%s%s",
+	       u->gp ? "Up/Down choose a parameter, +/- change it, b the crossing, ? for help, q quits"
+		     : "no gnuplot: built-in plot (apt-get install gnuplot-nox for better plots)",
+	       u->gfx == TUI_GFX_SIXEL ? " (sixel plots)" : u->gfx == TUI_GFX_CURSES ? " (curses plots)" : "");
 	ui_run_loop(u, max_frames);
 	int sig = screen_pending_signal();
 	screen_end();
@@ -162,6 +167,7 @@ int cmd_tui(int argc, char **argv)
 	tui_csv_cancel(&u->csv);
 	tui_app_give_back(app);
 	tui_export_free(&u->exp);
+	ui_views_free(u);
 	gp_close(u->gp);
 	free(u->plot_text);
 	tui_app_free(app);

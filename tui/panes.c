@@ -183,27 +183,46 @@ enum tui_hl ui_seed_note(const tui_ui *u, const vbix_run_result **res, char *not
 	return TUI_HL_WARN;
 }
 
+/* The results pane's lines (see ui.h). */
+int ui_results_lines(tui_ui *u, int width, tui_line *lines, int max)
+{
+	const vbix_run_result *res = &u->app->res;
+	if (u->pin.on)
+		return tui_pin_lines(&u->pin, u->app->model, res, &u->app->params, width, lines, max);
+	char note[160];
+	enum tui_hl hl = ui_seed_note(u, &res, note, sizeof note);
+	return tui_results_lines_note(u->app->model, res, u->phase, width, note, hl, lines, max);
+}
+
 static void draw_results(tui_ui *u)
 {
 	const tui_rect *r = &u->lay.pane[TUI_PANE_RESULTS];
 	if (r->h == 0 || !u->app->model)
 		return;
 	tui_line lines[48];
-	const vbix_run_result *res = &u->app->res;
-	char note[160];
-	enum tui_hl hl = ui_seed_note(u, &res, note, sizeof note);
-	int n = tui_results_lines_note(u->app->model, res, u->phase, r->w - 1, note, hl, lines, 48);
+	int n = ui_results_lines(u, r->w - 1, lines, 48);
 	if (n == 0)
 		return;
 	/* line 0 is the table header, drawn as the pane title */
 	pane_title(u, TUI_PANE_RESULTS, r, lines[0].text);
-	int rows = r->h - 1;
+	int rows = r->h - 1, focused = u->focus == TUI_PANE_RESULTS;
+	if (u->results_sel > n - 2)
+		u->results_sel = n - 2 > 0 ? n - 2 : 0;
+	if (focused && u->results_sel < u->results_top)
+		u->results_top = u->results_sel;
+	if (focused && u->results_sel >= u->results_top + rows)
+		u->results_top = u->results_sel - rows + 1;
 	if (u->results_top > n - 1 - rows)
 		u->results_top = n - 1 - rows > 0 ? n - 1 - rows : 0;
 	for (int i = 0; i < rows && 1 + u->results_top + i < n; i++) {
 		const tui_line *l = &lines[1 + u->results_top + i];
 		int y = r->y + 1 + i;
-		put_fit(y, r->x + 1, r->w - 1, l->text, 0);
+		int sel = focused && u->results_top + i == u->results_sel;
+		put_fit(y, r->x + 1, r->w - 1, l->text, sel ? screen_attr(&u->caps, SCREEN_SELECT) : 0);
+		if (sel) {
+			mvaddch(y, r->x, '>');
+			continue;
+		}
 		mvaddch(y, r->x, ' ');
 		if (l->hl != TUI_HL_NONE && l->hl_len > 0 && l->hl_start < r->w - 1) {
 			int len = l->hl_len;
@@ -318,18 +337,59 @@ static void draw_help(tui_ui *u)
 	int w = u->cols - 2 < 84 ? u->cols - 2 : 84;
 	int h = nh + 2 < u->lines ? nh + 2 : u->lines;
 	int y = (u->lines - h) / 2, x = (u->cols - w) / 2;
+	int per = h - 2 > 0 ? h - 2 : 1, pages = (nh + per - 1) / per;
+	if (u->help_page >= pages)
+		u->help_page = 0;
 	box_at(u, y, x, h, w);
 	attron(A_BOLD);
-	mvaddnstr(y, x + 2, " vbix explorer: keys (any key closes) ", w - 4);
-	attroff(A_BOLD);
 	char line[256];
-	int row = 0;
+	if (pages > 1)
+		snprintf(line, sizeof line, " vbix explorer: keys %d/%d (Space: more, any other key closes) ",
+			 u->help_page + 1, pages);
+	else
+		snprintf(line, sizeof line, " vbix explorer: keys (any key closes) ");
+	mvaddnstr(y, x + 2, line, w - 4);
+	attroff(A_BOLD);
+	int row = 0, skip = u->help_page * per;
 	for (size_t i = 0; i < nk && row < h - 2; i++) {
-		if (!k[i].help)
+		if (!k[i].help || skip-- > 0)
 			continue;
 		snprintf(line, sizeof line, "%-18s %s", k[i].keyname, k[i].help);
 		put_fit(y + 1 + row++, x + 2, w - 4, line, 0);
 	}
+}
+
+/* The explanation of a results line: its title and the text wrapped. */
+static void draw_explain(tui_ui *u)
+{
+	const tui_explain_entry *e = u->explain;
+	int w = u->cols - 4 < 72 ? u->cols - 4 : 72, tw = w - 4;
+	char lines[24][96];
+	int n = 0;
+	for (const char *s = e->text; *s && n < 24;) {
+		int len = (int)strlen(s);
+		if (len > tw) {
+			len = tw;
+			while (len > 0 && s[len] != ' ')
+				len--;
+			if (len == 0)
+				len = tw;
+		}
+		snprintf(lines[n++], sizeof lines[0], "%.*s", len, s);
+		s += len;
+		while (*s == ' ')
+			s++;
+	}
+	int h = n + 3 < u->lines - 2 ? n + 3 : u->lines - 2;
+	int y = (u->lines - 2 - h) / 2, x = (u->cols - w) / 2;
+	box_at(u, y, x, h, w);
+	char title[128];
+	snprintf(title, sizeof title, " %s (any key closes) ", e->title);
+	attron(A_BOLD);
+	mvaddnstr(y, x + 2, title, w - 4);
+	attroff(A_BOLD);
+	for (int i = 0; i < n && i < h - 3; i++)
+		put_fit(y + 1 + i, x + 2, tw, lines[i], 0);
 }
 
 /* A centred menu of n names (stride bytes apart) with sel highlighted. */
@@ -386,6 +446,8 @@ void ui_draw(tui_ui *u)
 	draw_status(u);
 	if (u->overlay == UI_HELP)
 		draw_help(u);
+	else if (u->overlay == UI_EXPLAIN && u->explain)
+		draw_explain(u);
 	else if (u->overlay == UI_PRESETS)
 		draw_menu(u, " presets (Enter loads, Esc closes) ", u->presets[0], sizeof u->presets[0],
 			  u->preset_desc, u->npresets, u->preset_sel);

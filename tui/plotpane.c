@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cplot.h"
 #include "ui.h"
@@ -32,7 +33,47 @@ const char *ui_view_name(int v)
 	       : v == PLOT_VIEW_DETUNING  ? "detuning vs CDR"
 	       : v == TUI_VIEW_MOMENT_ENV ? "moment envelope (kN m)"
 	       : v == TUI_VIEW_SHEAR_ENV  ? "shear envelope (kN)"
+	       : v == TUI_VIEW_CROSSING   ? "the crossing"
+	       : v == TUI_VIEW_MODES      ? "mode shapes"
+	       : v == TUI_VIEW_ROAD       ? "road profile"
+	       : v == TUI_VIEW_VEHICLE    ? "vehicle"
 					  : "time";
+}
+
+/* The plot as a sixel image of the pane's w x h cells (gnuplot's sixelgd
+ * into a temporary file, read back): 1 when u->sixel holds it, the pane's
+ * text left blank under it; 0 (and a message) when it could not be made. */
+static int sixel_plot(tui_ui *u, const plot_spec *spec, int w, int h)
+{
+	char path[] = "/tmp/vbix-plot-XXXXXX.sixel";
+	int fd = mkstemps(path, 6);
+	if (fd < 0)
+		return 0;
+	close(fd);
+	int cw, ch;
+	tui_cell_pixels(STDOUT_FILENO, &cw, &ch);
+	vbix_error err;
+	int rc = gp_render_file(u->gp, spec, path, w * cw, (h - 1) * ch, &err);
+	FILE *f = rc ? NULL : fopen(path, "rb");
+	char *buf = NULL;
+	long size = 0;
+	if (f && fseek(f, 0, SEEK_END) == 0 && (size = ftell(f)) > 0 && fseek(f, 0, SEEK_SET) == 0 &&
+	    (buf = malloc((size_t)size)) && fread(buf, 1, (size_t)size, f) != (size_t)size) {
+		free(buf);
+		buf = NULL;
+	}
+	if (f)
+		fclose(f);
+	unlink(path);
+	if (!buf) {
+		ui_say(u, UI_MSG_ERROR, "sixel plot failed: %s", rc ? err.msg : "no image");
+		return 0;
+	}
+	u->sixel = buf;
+	u->sixel_len = (size_t)size;
+	u->sixel_dirty = 1;
+	u->plot_text = strdup("");
+	return 1;
 }
 
 /* Renders the plot pane's text: gnuplot's dumb terminal sized to the pane,
@@ -45,6 +86,9 @@ void ui_update_plot(tui_ui *u)
 	u->plot_serial = -1;
 	free(u->plot_text);
 	u->plot_text = NULL;
+	free(u->sixel);
+	u->sixel = NULL;
+	u->sixel_len = 0;
 	tui_app *a = u->app;
 	if (a->view == PLOT_VIEW_TIME)
 		snprintf(u->plot_title, sizeof u->plot_title, "Plot %d/%d %s", a->quant + 1, plot_quantity_count(),
@@ -72,10 +116,15 @@ void ui_update_plot(tui_ui *u)
 				 u->log_scroll);
 		return;
 	}
+	if (ui_text_view(u, w, h))
+		return;
 	plot_spec spec;
-	double progress;
+	double progress = 0;
 	char why[200];
-	int rc = tui_app_plot(a, &spec, &progress, why, sizeof why);
+	int rc = a->view == TUI_VIEW_ROAD ? ui_road_plot(u, &spec, why, sizeof why)
+					  : tui_app_plot(a, &spec, &progress, why, sizeof why);
+	if (rc == 0 && a->view == TUI_VIEW_ROAD)
+		rc = -1; /* a smooth road: why says so */
 	char buf[256];
 	if (rc == 0) {
 		u->plot_busy = 1;
@@ -96,13 +145,17 @@ void ui_update_plot(tui_ui *u)
 		return;
 	}
 	spec.title[0] = '\0'; /* the pane title says it, with the unit */
+	if (a->view == PLOT_VIEW_TIME && u->pin.on)
+		tui_pin_overlay(&u->pin, a->quant, &spec);
 	if (a->view == PLOT_VIEW_TIME) {
 		char q[24];
 		snprintf(q, sizeof q, " %d/%d", a->quant + 1, plot_quantity_count());
 		snprintf(u->plot_title, sizeof u->plot_title, "Plot%s %s", q, spec.ylabel);
 	} else
 		snprintf(u->plot_title, sizeof u->plot_title, "Plot: %s", ui_view_name(a->view));
-	if (u->gp && u->gp_failures < GP_MAX_FAILURES) {
+	if (u->gfx == TUI_GFX_SIXEL && u->gp && u->gp_failures < GP_MAX_FAILURES && sixel_plot(u, &spec, w, h))
+		return;
+	if (u->gfx != TUI_GFX_CURSES && u->gp && u->gp_failures < GP_MAX_FAILURES) {
 		vbix_error err;
 		char *text = NULL;
 		if (gp_render_dumb(u->gp, &spec, w, h, &text, &err) == 0) {

@@ -5,6 +5,11 @@
 #define VBIX_TUI_UI_H
 
 #include "app.h"
+#include "compare.h"
+#include "crossing.h"
+#include "explain.h"
+#include "graphics.h"
+#include "views.h"
 #include "export.h"
 #include "format.h"
 #include "gnuplot.h"
@@ -14,7 +19,8 @@
 #include "screen.h"
 #include "trace.h"
 
-enum ui_overlay { UI_NONE, UI_HELP, UI_PRESETS, UI_SCENARIOS };
+enum ui_overlay { UI_NONE, UI_HELP, UI_PRESETS, UI_SCENARIOS, UI_EXPLAIN };
+#define UI_MAX_VEHICLES 16
 enum ui_msg { UI_MSG_INFO, UI_MSG_ERROR };
 
 #define UI_MAX_PRESETS 64
@@ -86,6 +92,29 @@ typedef struct {
 	double plot_lat[UI_MAX_LAT]; /* time of each plot render */
 	int nplot;
 	tui_trace trace; /* VBIX_TUI_TRACE; trace.f NULL when off */
+	int help_page;   /* the help's page shown */
+	/* the crossing view: the frames of cross_serial, the player */
+	tui_crossjob cross;
+	tui_crossing crossing;
+	int cross_serial; /* the case crossing is for, -1 none */
+	int cross_frame, cross_play, cross_speed;
+	double cross_t;    /* s, simulated time shown */
+	double cross_wall; /* tui_now_ms of the last tick */
+	/* the modes view's mode (0-based); the vehicle view's presets */
+	int mode_sel;
+	char veh_names[UI_MAX_VEHICLES][64];
+	char veh_desc[UI_MAX_VEHICLES][96];
+	int nveh, veh_sel;
+	double road_x[TUI_ROAD_PTS], road_y[TUI_ROAD_PTS];
+	/* compare: A pinned, the results pane's selected line, its explanation */
+	tui_pin pin;
+	int results_sel;
+	const tui_explain_entry *explain;
+	/* graphics: the mode and, in sixel mode, the image of the plot pane */
+	int gfx;
+	char *sixel;
+	size_t sixel_len;
+	int sixel_dirty;
 } tui_ui;
 
 /* What a key handler did: UI_PASS (not its key: the next handler gets
@@ -109,6 +138,10 @@ int ui_left_full(const tui_ui *u);
 /* The results a rough road shows (*res: the seed mean or p95 when ready)
  * and the note saying so ("mean of 8 seeds (m: p95)"); "" when smooth. */
 enum tui_hl ui_seed_note(const tui_ui *u, const vbix_run_result **res, char *note, size_t size);
+
+/* The results pane's lines for width (compare mode: A | B | diff), the
+ * first its title; returns their count. */
+int ui_results_lines(tui_ui *u, int width, tui_line *lines, int max);
 
 /* Draws the whole screen (no refresh). */
 void ui_draw(tui_ui *u);
@@ -149,6 +182,9 @@ int ui_form_handler(tui_ui *u, enum tui_action act);
 /* The scenarios menu (overlay) and the presets menu. */
 int ui_scenarios_key(tui_ui *u, int ch);
 int ui_presets_key(tui_ui *u, int ch);
+
+/* Loads preset name as the case (undo restores the one before); UI_* flags. */
+int ui_load_preset(tui_ui *u, const char *name);
 
 /* o, O, x: the menu, the form on/off, a rerun. */
 int ui_act_scenario(tui_ui *u, enum tui_action act);
@@ -191,6 +227,37 @@ void ui_update_plot(tui_ui *u);
 
 /* The name of a plot view ("control vs speed"). */
 const char *ui_view_name(int view);
+
+/* ---- viewpane.c: the crossing, modes, road and vehicle views, compare, explain ---- */
+
+/* The text of the plot pane for the views drawn without gnuplot (crossing,
+ * modes, vehicle) into u->plot_text; 0 if the view is not one of them. */
+int ui_text_view(tui_ui *u, int w, int h);
+
+/* The plot of the road view into spec (1), or a reason (0, -1). */
+int ui_road_plot(tui_ui *u, plot_spec *spec, char *why, size_t size);
+
+/* The plot pane's keys in those views (UI_PASS when not theirs). */
+int ui_view_handler(tui_ui *u, enum tui_action act);
+
+/* Advances a playing crossing; 1 when the plot must be redrawn. Polls the
+ * crossing's worker too. */
+int ui_cross_tick(tui_ui *u);
+
+/* 1 while the crossing plays (the loop then wakes every frame). */
+int ui_cross_playing(const tui_ui *u);
+
+/* The view actions: v V b, Space , . { }, A X c, i. */
+int ui_act_views(tui_ui *u, enum tui_action act);
+
+/* Enter or i on the results pane: explains its selected line. */
+int ui_explain_selected(tui_ui *u);
+
+/* Writes the sixel image of the plot pane after a frame, when it changed. */
+void ui_sixel_flush(tui_ui *u);
+
+/* Frees the views' state. */
+void ui_views_free(tui_ui *u);
 
 /* ---- loop.c ---- */
 

@@ -32,7 +32,7 @@ static void label(vbix_history *h, int c, const char *unit, const char *fmt, int
 }
 
 /* Allocates the names and units (and, for a stored history, rows rows). */
-static int history_setup(vbix_history *h, int ntmd, int nmodes, int naxles, size_t rows, int stored)
+static int history_setup(vbix_history *h, int ntmd, int nmodes, int naxles, size_t rows, int stored, int modal)
 {
 	memset(h, 0, sizeof *h);
 	h->ncols = OUT_NCOLS(ntmd, nmodes, naxles);
@@ -59,7 +59,7 @@ static int history_setup(vbix_history *h, int ntmd, int nmodes, int naxles, size
 		label(h, c++, "m", "tmd%d_stroke", i + 1);
 	}
 	for (int j = 0; j < nmodes; j++)
-		label(h, c++, "m", "mode%d_disp", j + 1);
+		label(h, c++, "m", modal ? "q%d" : "mode%d_disp", j + 1);
 	for (int a = 0; a < OUT_AXLE_COLS(naxles); a++)
 		label(h, c++, "N", "axle%d_force", a + 1);
 	return VBIX_OK;
@@ -153,6 +153,7 @@ int out_open(out_state *o, vbix_case_result *res, vbix_history *hist, const vbix
 	o->every = opts && opts->every > 1 ? opts->every : 1;
 	o->sink = opts ? opts->sink : NULL;
 	o->ctx = opts ? opts->ctx : NULL;
+	o->modal = opts && opts->modal;
 	if (m)
 		loads_open(o, m, opts ? opts->envelope : NULL);
 	if (!hist)
@@ -172,7 +173,7 @@ int out_open(out_state *o, vbix_case_result *res, vbix_history *hist, const vbix
 					 rows, ncols, need, limit);
 		}
 	}
-	if (history_setup(hist, ntmd, nmodes, naxles, rows, !o->sink))
+	if (history_setup(hist, ntmd, nmodes, naxles, rows, !o->sink, o->modal))
 		return vbix_fail(err, VBIX_ENOMEM, "out of memory for a time history of %zu rows x %d columns",
 				 rows, ncols);
 	hist->every = o->every;
@@ -198,8 +199,8 @@ static int nonfinite_name(const out_sample *s, char *buf, size_t size)
 	return 0;
 }
 
-/* Fills row with the history columns of s. */
-static void fill_row(const out_sample *s, double *row)
+/* Fills row with the history columns of s (modal: q_j in the mode columns). */
+static void fill_row(const out_sample *s, int modal, double *row)
 {
 	int c = 0;
 	row[c++] = s->t, row[c++] = s->x, row[c++] = s->v;
@@ -211,7 +212,7 @@ static void fill_row(const out_sample *s, double *row)
 		row[c++] = s->stroke[i];
 	}
 	for (int j = 0; j < s->nmodes; j++)
-		row[c++] = s->phi_obs[j] * s->q[j];
+		row[c++] = modal ? s->q[j] : s->phi_obs[j] * s->q[j];
 	for (int a = 0; a < OUT_AXLE_COLS(s->naxles); a++)
 		row[c++] = s->axle_force[a];
 }
@@ -230,10 +231,10 @@ int out_history_row(out_state *o, const out_sample *s, vbix_error *err)
 	if (!o->sink) {
 		if (h->nrows >= h->cap)
 			return VBIX_OK;
-		fill_row(s, h->data + h->nrows++ * h->ncols);
+		fill_row(s, o->modal, h->data + h->nrows++ * h->ncols);
 		return VBIX_OK;
 	}
-	fill_row(s, o->row);
+	fill_row(s, o->modal, o->row);
 	int rc = o->sink(o->ctx, h, o->row);
 	if (rc) {
 		vbix_fail(err, (vbix_status)rc, "the history sink stopped the run at t = %.6g s (row %zu)", s->t,

@@ -59,6 +59,7 @@ typedef struct {
 	int back_phase; /* its in_passage */
 	long nback;     /* samples seen */
 	vbix_envelope *env;           /* the envelope being filled, or NULL */
+	int modal;                    /* mode columns hold q_j (vbix_history_opts.modal) */
 	loads ld;                     /* kept last: out_open clears only what is before it */
 } out_state;
 

@@ -26,7 +26,8 @@ int gp_alive(const gp_session *g);
 int gp_render_dumb(gp_session *g, const plot_spec *spec, int w, int h, char **text, vbix_error *err);
 
 /* Writes spec to path; the terminal follows the extension: .png (pngcairo),
- * .svg, .pdf (pdfcairo), .txt (dumb, w x h characters). w, h are pixels for
+ * .svg, .pdf (pdfcairo), .txt (dumb, w x h characters), .sixel (sixelgd,
+ * the escape sequence a sixel terminal draws). w, h are pixels for
  * png/svg, ignored for pdf. path may hold any character (quotes included).
  * The file must be non-empty afterwards (an empty one is an error, see
  * gp_write_failed); give a fresh, empty file (e.g. outfile_reserve's

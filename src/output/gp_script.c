@@ -301,6 +301,8 @@ int gp_render_file(gp_session *g, const plot_spec *spec, const char *path, int w
 		snprintf(term, sizeof term, "svg size %d,%d enhanced font 'sans,10'", w, h);
 	else if (!strcasecmp(ext, "pdf"))
 		snprintf(term, sizeof term, "pdfcairo size 6in,4in enhanced font ',9'");
+	else if (!strcasecmp(ext, "sixel")) /* the explorer's plots on a sixel terminal */
+		snprintf(term, sizeof term, "sixelgd size %d,%d truecolor font ',9'", w, h);
 	else if (!strcasecmp(ext, "txt")) {
 		if (w > 300)
 			w = 100;

@@ -5,7 +5,7 @@
 # tui_need checks that).
 set(VBIX_TUI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/tui)
 
-foreach(name test_tui test_tui_scenario test_gnuplot)
+foreach(name test_tui test_tui_scenario test_gnuplot test_tui_views)
   add_executable(${name} ${VBIX_TUI_TESTS}/${name}.c ${CMAKE_CURRENT_SOURCE_DIR}/check.c)
   target_link_libraries(${name} PRIVATE vbix_tui)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tui)

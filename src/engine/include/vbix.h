@@ -493,6 +493,10 @@ typedef struct {
 	 * times the moment at sim.x_obs per step); works with or without a
 	 * history. Valid after a successful run. */
 	vbix_envelope *envelope;
+	/* 1: the mode columns hold the modal coordinates q_j themselves (named
+	 * q<j>, m), not Phi_j(x_obs) q_j, so that the deflection anywhere on the
+	 * span is w(x, t) = sum_j vbix_model_shape(j, x)[0] q_j(t) */
+	int modal;
 } vbix_history_opts;
 
 /* Bytes a stored history of this model's case (with_tmd as vbix_simulate)
