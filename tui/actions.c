@@ -384,7 +384,7 @@ static int mode_key(tui_ui *u, int ch)
 		return ui_csv_confirm_key(u, ch);
 	switch (u->overlay) {
 	case UI_HELP:
-		if (ch == ' ' || ch == KEY_NPAGE) {
+		if (ch == KEY_NPAGE || ch == KEY_DOWN) {
 			u->help_page++; /* wraps to the first page when drawn */
 			return UI_DONE;
 		}

@@ -110,8 +110,25 @@ int tui_pin_lines(const tui_pin *pin, const vbix_model *m, const vbix_run_result
 	snprintf(lines[n++].text, sizeof lines[0].text, "%-*.*s %7s %7s %7s", lw, lw, "Compare", "A", "B",
 		 "diff");
 	if (n < max) {
-		snprintf(lines[n].text, sizeof lines[n].text, "A %s pinned, B now; X swap, c clear", pin->preset);
+		snprintf(lines[n].text, sizeof lines[n].text, "A: %s  (X swap, c clear)", pin->preset);
 		lines[n].hl = TUI_HL_DIM, lines[n++].hl_len = width;
+	}
+	/* the parameters that differ, one a line, above the table */
+	char diff[1024];
+	int nd = tui_pin_diff(pin, b, diff, sizeof diff);
+	if (n < max) {
+		memset(&lines[n], 0, sizeof lines[n]);
+		snprintf(lines[n++].text, sizeof lines[0].text, "%d parameter%s differ%s%s", nd, nd == 1 ? "" : "s",
+			 nd == 1 ? "s" : "", nd ? " (A -> B):" : "");
+	}
+	for (char *s = diff; *s && n < max;) {
+		size_t len = strcspn(s, ";");
+		memset(&lines[n], 0, sizeof lines[n]);
+		snprintf(lines[n].text, sizeof lines[0].text, " %.*s", (int)len, s);
+		lines[n].hl = TUI_HL_WARN, lines[n++].hl_len = width;
+		s += len;
+		while (*s == ';' || *s == ' ')
+			s++;
 	}
 	const vbix_run_result *a = &pin->res;
 	static const struct {
@@ -139,22 +156,6 @@ int tui_pin_lines(const tui_pin *pin, const vbix_model *m, const vbix_run_result
 	row(lines, &n, max, width, "TMD stroke mm", a->has_tmd ? a->tmd.max_stroke[0] : NAN,
 	    r->has_tmd ? r->tmd.max_stroke[0] : NAN, 1e3, 0);
 	row(lines, &n, max, width, "f1 Hz", vbix_model_mode(pin->model, 0)->f_hz, vbix_model_mode(m, 0)->f_hz, 1, 0);
-	char diff[1024];
-	int nd = tui_pin_diff(pin, b, diff, sizeof diff);
-	if (n < max) {
-		memset(&lines[n], 0, sizeof lines[n]);
-		snprintf(lines[n++].text, sizeof lines[0].text, "%d parameter%s differ%s%s", nd, nd == 1 ? "" : "s",
-			 nd == 1 ? "s" : "", nd ? ":" : "");
-	}
-	/* one line per differing parameter */
-	for (char *s = diff; *s && n < max;) {
-		size_t len = strcspn(s, ";");
-		memset(&lines[n], 0, sizeof lines[n]);
-		snprintf(lines[n++].text, sizeof lines[0].text, " %.*s", (int)len, s);
-		s += len;
-		while (*s == ';' || *s == ' ')
-			s++;
-	}
 	return n;
 }
 

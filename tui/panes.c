@@ -344,7 +344,7 @@ static void draw_help(tui_ui *u)
 	attron(A_BOLD);
 	char line[256];
 	if (pages > 1)
-		snprintf(line, sizeof line, " vbix explorer: keys %d/%d (Space: more, any other key closes) ",
+		snprintf(line, sizeof line, " vbix explorer: keys %d/%d (Down: more, any other closes) ",
 			 u->help_page + 1, pages);
 	else
 		snprintf(line, sizeof line, " vbix explorer: keys (any key closes) ");

@@ -32,6 +32,7 @@ static int cross_poll(tui_ui *u)
 		if (u->cross.w.rc == 0 && u->cross.serial == a->serial) {
 			tui_crossing_free(&u->crossing);
 			u->crossing = u->cross.c;
+			memset(&u->cross.c, 0, sizeof u->cross.c); /* now u->crossing's */
 			u->cross_serial = u->cross.serial;
 			u->cross_frame = tui_crossing_frame_at(&u->crossing, u->cross_t);
 			got = 1;

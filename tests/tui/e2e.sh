@@ -135,7 +135,7 @@ press "Plot: moment envelope (kN m)" v
 wait_for "position along the span (m)" 20
 press "Plot: shear envelope (kN)" v
 wait_for "min TMD" 20
-press "Plot 1/15" v
+press "Plot 1/15" n # back to the time plot (v goes on to the crossing and the other views of issue 12)
 ok "quantities and views cycle"
 
 # exports

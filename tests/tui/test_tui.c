@@ -116,7 +116,7 @@ static void test_keys(void)
 		for (int a = 0; a < 4 && k[i].keys[a]; a++)
 			CHECK(tui_key_action(k[i].keys[a]) == k[i].action, "key %s bound once", k[i].keyname);
 	}
-	CHECK(nhelp + 2 <= 24, "help fits 24 lines (%d)", nhelp + 2);
+	CHECK((nhelp + 21) / 22 <= 2, "help fits two pages of 24 lines (%d lines)", nhelp + 2);
 	tui_bar_item items[32];
 	for (int w = 40; w <= 200; w += 40) {
 		int m = tui_keybar(w, items, 32);

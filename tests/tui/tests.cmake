@@ -21,7 +21,8 @@ add_test(NAME tui_need COMMAND bash ${VBIX_TUI_TESTS}/need.sh)
 add_test(NAME tui_issue9 COMMAND bash ${VBIX_TUI_TESTS}/issue9.sh $<TARGET_FILE:vbix>)
 add_test(NAME tui_slow_gnuplot COMMAND bash ${VBIX_TUI_TESTS}/slow_gnuplot.sh $<TARGET_FILE:vbix>)
 add_test(NAME tui_trace COMMAND bash ${VBIX_TUI_TESTS}/trace.sh $<TARGET_FILE:vbix>)
-set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot tui_slow_gnuplot tui_exports tui_need tui_issue9 tui_trace PROPERTIES
+add_test(NAME tui_views COMMAND bash ${VBIX_TUI_TESTS}/views.sh $<TARGET_FILE:vbix>)
+set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot tui_slow_gnuplot tui_exports tui_need tui_issue9 tui_trace tui_views PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 180)
 # the 2 km/h case computes for a while under the sanitizers
 set_tests_properties(tui_exports PROPERTIES TIMEOUT 400)
