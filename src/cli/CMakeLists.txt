@@ -11,6 +11,7 @@ add_library(vbix_cli STATIC
   cli_plot.c
   cli_script.c
   cli_road.c
+  cli_design.c
 )
 target_include_directories(vbix_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbix_cli PUBLIC vbix_lua vbix_output vbix_engine)

@@ -126,6 +126,7 @@ int cmd_params(int argc, char **argv); /* cli_params.c */
 int cmd_plot(int argc, char **argv);   /* cli_plot.c */
 int cmd_script(int argc, char **argv); /* cli_script.c */
 int cmd_merge(int argc, char **argv);  /* cli_merge.c */
+int cmd_design(int argc, char **argv); /* cli_design.c */
 
 /* Reduces sweep rows over the axis `over` (NULL = road.seed) and writes the
  * statistics to path (CSV, or JSON when json) for command cmd; reports

@@ -68,6 +68,7 @@ static int dispatch(int argc, char **argv)
 		{"modes", cmd_modes}, {"tune", cmd_tune},     {"run", cmd_run},     {"sweep", cmd_sweep},
 		{"stats", cmd_stats}, {"params", cmd_params}, {"plot", cmd_plot},   {"script", cmd_script},
 		{"tui", cmd_tui},     {"road", cmd_road},     {"merge", cmd_merge},
+		{"design", cmd_design},
 	};
 	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
 		if (!strcmp(cmd, commands[i].name))

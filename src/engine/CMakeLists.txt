@@ -21,6 +21,7 @@ add_library(vbix_engine STATIC
   history.c
   run.c
   sweep.c
+  design.c
   stats.c
   schema.c
 )

@@ -35,13 +35,24 @@ static int sort_cracks(const vbix_params *p, modes_beam *b)
 	return b->ncracks;
 }
 
+/* omega_j / omega_c of TMD j (1-based) of n with frequencies spread
+ * uniformly over beta (Abe & Fujino 1994): 1 + (j - (n + 1)/2) beta/(n - 1);
+ * exactly 1 when beta = 0. */
+static double spread_factor(double beta, int j, int n)
+{
+	if (beta == 0 || n < 2)
+		return 1.0;
+	return 1.0 + (j - (n + 1) / 2.0) * beta / (n - 1);
+}
+
 static int design_tmds(vbix_model *m, vbix_error *err)
 {
 	const vbix_params *p = &m->p;
 	const double intact_modal_mass = p->rho * p->A * p->L / 2;
 	const double omega_ref = p->tmd_tune_to == VBIX_TUNE_TO_DAMAGED ? m->mode[0].omega
 									: m->mode[0].omega_intact;
-	const double nu = vbix_tmd_nu(p->tmd_rule, p->tmd_mu, p->zeta);
+	const double nu = isnan(p->tmd_nu) ? vbix_tmd_nu(p->tmd_rule, p->tmd_mu, p->zeta) : p->tmd_nu;
+	const int n = p->tmd_count;
 	const double zeta = p->tmd_damping == VBIX_TMDDAMP_VALUE ? p->tmd_zeta_value
 								 : vbix_tmd_zeta(p->tmd_damping, p->tmd_mu);
 	m->ntmd = 0;
@@ -61,7 +72,7 @@ static int design_tmds(vbix_model *m, vbix_error *err)
 						 "tmd.rule = %s gives no real tuning ratio for tmd.mu = %g, "
 						 "bridge.zeta = %g",
 						 vbix_tmd_rule_names[p->tmd_rule], p->tmd_mu, p->zeta);
-			t->k = mass * pow(nu * omega_ref, 2);
+			t->k = mass * pow(nu * omega_ref * spread_factor(p->tmd_spread, i + 1, n), 2);
 		} else {
 			t->k = p->tmd[i].k;
 		}

@@ -18,6 +18,9 @@ static const char *const road_class_names[] = {"none", "A", "B", "C", "D", "E", 
 #define OFF(field) offsetof(vbix_params, field)
 #define AUTO NAN
 #define HUGE_M 1e4
+/* tmd.spread up to 1: the outermost TMDs at omega_c (1 -/+ 1/2), all positive */
+#define TMD_SPREAD_MAX 1.0
+#define TMD_NU_MAX 2.0
 
 /* Entries for the k-th extra crack and TMD (k = 2..VBIX_MAX_*). */
 #define CRACK_ENTRIES(N)                                                                                  \
@@ -198,6 +201,10 @@ static const vbix_param_info registry[] = {
 	 "road", 0},
 	{"tmd.count", "", VBIX_PT_INT, 1, 0, VBIX_MAX_TMDS, 0, 0, NULL, NULL,
 	 "number of TMDs (they share tmd.mu equally unless given a mass)", OFF(tmd_count), "tmd", 0},
+	{"tmd.spread", "", VBIX_PT_REAL, 0.0, 0.0, TMD_SPREAD_MAX, 0, 0, NULL, NULL,
+	 "frequency spread beta of several TMDs: omega_j = omega_c (1 + (j - (n+1)/2) beta/(n-1)) "
+	 "(Abe & Fujino 1994; 0 = all at omega_c)",
+	 OFF(tmd_spread), "tmd", 0},
 	{"tmd.mu", "", VBIX_PT_REAL, 0.03, 0.0, 0.5, 0, 0, NULL, NULL,
 	 "total TMD mass / intact modal mass m L/2 (0 = no TMD)", OFF(tmd_mu), "tmd", 1},
 	{"tmd.x", "m", VBIX_PT_REAL, AUTO, 0.0, HUGE_M, 0, 0, NULL, "midspan", "location of TMD 1", OFF(tmd[0].x),
@@ -217,6 +224,8 @@ static const vbix_param_info registry[] = {
 	TMD_ENTRIES(8),
 	{"tmd.rule", "", VBIX_PT_ENUM, VBIX_TUNE_GHOSH_BASU, 0, 0, 0, 0, vbix_tmd_rule_names, NULL,
 	 "tuning rule for nu = omega_z / omega_1", OFF(tmd_rule), "tmd", 0},
+	{"tmd.nu", "", VBIX_PT_REAL, AUTO, 0.0, TMD_NU_MAX, 1, 0, NULL, "from tmd.rule",
+	 "tuning ratio nu = omega_z / omega_1 given directly (replaces tmd.rule)", OFF(tmd_nu), "tmd", 0},
 	{"tmd.damping", "", VBIX_PT_ENUM_OR_REAL, VBIX_TMDDAMP_SQRT_MU_HALF, 0.0, 1.0, 0, 1, vbix_tmd_damping_names,
 	 NULL, "TMD damping rule, or a damping ratio in [0, 1)", OFF(tmd_damping), "tmd", 0},
 	{"tmd.tune_to", "", VBIX_PT_ENUM, VBIX_TUNE_TO_INTACT, 0, 0, 0, 0, tune_to_names, NULL,
@@ -679,6 +688,11 @@ int vbix_params_validate(const vbix_params *given, vbix_error *err)
 					 p->L);
 		}
 	}
+	if (p->tmd_spread > 0 && p->tmd_count < 2)
+		return vbix_fail(err, VBIX_EINPUT,
+				 "tmd.spread = %g with tmd.count = %d: a frequency spread needs at least 2 TMDs "
+				 "(give tmd.count >= 2 or tmd.spread = 0)",
+				 p->tmd_spread, p->tmd_count);
 	if (!(p->x_obs >= 0 && p->x_obs <= p->L))
 		return vbix_fail(err, VBIX_EINPUT,
 				 "sim.x_obs = %g m: the observation point must be on the span [0, %g] m", p->x_obs,

@@ -3,6 +3,7 @@
 add_library(vbix_output STATIC
   report.c
   report_stats.c
+  report_design.c
   outfile.c
   json.c
   sweep_jsonl.c

@@ -436,6 +436,13 @@ int report_sweep_csv(FILE *f, const vbix_sweep_axis *axes, int naxes, const vbix
 	return ferror(f) ? -1 : 0;
 }
 
+void report_schema_object(FILE *f, const vbix_schema *s, const void *rec)
+{
+	fputc('{', f);
+	schema_members(f, s, rec, 0, ", ");
+	fputc('}', f);
+}
+
 void report_string(FILE *f, const char *s)
 {
 	json_string(f, s);

@@ -30,6 +30,10 @@ int report_sweep_json(FILE *f, const vbix_params *base, const vbix_sweep_axis *a
 		      const vbix_sweep_row *rows, size_t nrows);
 /* A sweep as CSV: axis columns then peaks per case and control %. */
 int report_sweep_csv(FILE *f, const vbix_sweep_axis *axes, int naxes, const vbix_sweep_row *rows, size_t nrows);
+/* The fields of schema s in record rec as one JSON object on one line
+ * (REAL, INT, BOOL and TEXT fields; no per-TMD arrays). */
+void report_schema_object(FILE *f, const vbix_schema *s, const void *rec);
+
 /* Prints s as a JSON string (quoted, escaped). */
 void report_string(FILE *f, const char *s);
 /* Prints value v of sweep axis a as JSON: the choice name for an enum, else the number. */

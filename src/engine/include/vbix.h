@@ -128,6 +128,8 @@ typedef struct {
 		double x, mass, k, c;
 	} tmd[VBIX_MAX_TMDS];
 	int tmd_rule;
+	double tmd_nu;     /* omega_z / omega_1 (tmd.nu); NaN = from tmd_rule */
+	double tmd_spread; /* beta of tmd.spread: omega_j = omega_c (1 + (j - (n+1)/2) beta / (n - 1)) */
 	int tmd_damping;
 	double tmd_zeta_value;
 	int tmd_tune_to;
@@ -782,5 +784,110 @@ int vbix_stats_reduce(const vbix_sweep_axis *axes, int naxes, const char *axis, 
 
 /* Releases what vbix_stats_reduce allocated (harmless twice). */
 void vbix_stats_free(vbix_stats *s);
+
+/* ---- damage-tolerant TMD design ---- */
+
+/* A TMD that survives the crack (docs/physics.md §13): the tuning ratio nu,
+ * the damping ratio zeta_z and, for several TMDs, the frequency spread beta
+ * (tmd.nu, tmd.damping, tmd.spread) that minimise the WORST peak of one
+ * response over crack depths [0, delta_max] (and optionally speeds and road
+ * seeds), by direct search on the transient response: a grid, then a bounded
+ * compass search from its best point, every batch of passages on the sweep's
+ * threads. The nominal design is the base case's own (tmd.rule, tmd.damping). */
+
+#define VBIX_DESIGN_MAX_DEPTHS 101
+#define VBIX_DESIGN_MAX_SPEEDS 32
+#define VBIX_DESIGN_MAX_SEEDS 1000
+#define VBIX_DESIGN_MAX_GRID 101 /* values on one design axis */
+
+/* Which peak of a run the design minimises. */
+enum vbix_phase { VBIX_PHASE_PASSAGE, VBIX_PHASE_FREE, VBIX_PHASE_OVERALL };
+
+/* "passage", "free", "overall", NULL. */
+extern const char *const vbix_phase_names[];
+
+/* What the design minimises over the scenarios: the largest peak with the
+ * TMDs, or the largest ratio of the peak with them to the peak without (the
+ * lowest control %, so that every depth counts, not only the deepest). */
+enum vbix_design_objective { VBIX_OBJECTIVE_PEAK, VBIX_OBJECTIVE_CONTROL };
+
+/* "peak", "control", NULL. */
+extern const char *const vbix_objective_names[];
+
+/* n values evenly from lo to hi (n = 1: lo alone, the axis is not searched). */
+typedef struct {
+	double lo, hi;
+	int n;
+} vbix_design_axis;
+
+typedef struct {
+	int response;     /* enum vbix_peak */
+	int phase;        /* enum vbix_phase */
+	int objective;    /* enum vbix_design_objective */
+	double delta_max; /* largest crack depth ratio (crack.depth), (0, 0.9] */
+	int ndepth;       /* depths 0 .. delta_max evenly, 2 .. VBIX_DESIGN_MAX_DEPTHS */
+	int nspeed;       /* 0: the base's vehicle.v0; else speed[0 .. nspeed) */
+	double speed[VBIX_DESIGN_MAX_SPEEDS]; /* m/s */
+	int nseed;        /* road seeds road.seed .. road.seed + nseed - 1 (a rough road); 0 or 1: road.seed */
+	/* the grid; beta only with tmd.count > 1 */
+	vbix_design_axis nu, zeta, beta;
+	/* the compass search halves its step until it is below these (in the
+	 * axis' own units); max_iter polls at most (0: the grid's best) */
+	double tol_nu, tol_zeta, tol_beta;
+	int max_iter;
+	int jobs;                     /* threads; <= 0: one per core */
+	vbix_sweep_progress progress; /* may be NULL; non-zero cancels (VBIX_ECANCEL) */
+	void *ctx;
+} vbix_design_opts;
+
+/* Fills o with the defaults: the worst peak of bridge_acc over the whole
+ * run, delta_max 0.35 in 8 depths, the base's speed and seed, nu 0.5..1.1
+ * (13), zeta_z 0.02..0.98 (9), beta 0..0.3 (4), tolerances 1e-3, 40 polls. */
+void vbix_design_defaults(vbix_design_opts *o);
+
+/* One design over the scenarios. Peaks in the response's unit
+ * (vbix_peak_units), control in percent as vbix_run_result's. */
+typedef struct {
+	double nu, zeta, beta;
+	double objective;        /* what was minimised: worst, or 1 - control_min / 100 */
+	double worst;            /* the largest peak with the TMD over the scenarios */
+	double worst_depth;      /* crack depth ratio where it occurs */
+	double worst_speed;      /* m/s */
+	int worst_seed;          /* road.seed */
+	double control_at_worst; /* % control in that scenario */
+	double control_min;      /* % the lowest control over the scenarios */
+	double intact;           /* the largest peak with the TMD on the intact beam (depth 0) */
+	double control_intact;   /* % the lowest control on the intact beam */
+	int on_bound;            /* 1: a searched variable ends on the edge of its grid */
+} vbix_design_point;
+
+/* One crack depth: the worst over the speeds and seeds. */
+typedef struct {
+	double depth;           /* crack depth ratio */
+	double no_tmd;          /* the largest peak without TMD */
+	double nominal, robust; /* the largest peak with each design */
+	double control_nominal, control_robust; /* % the lowest control */
+} vbix_design_row;
+
+typedef struct {
+	vbix_design_point nominal, grid_best, robust;
+	int ndepth;
+	vbix_design_row depth[VBIX_DESIGN_MAX_DEPTHS];
+	int searched_beta; /* 1 when beta was a design variable */
+	int designs;       /* designs evaluated */
+	int iterations;    /* compass polls */
+	long runs;         /* passages (each a run without and with the TMDs) */
+} vbix_design_result;
+
+/* The robust design of the TMDs of base under o (NULL: defaults). Refuses
+ * (VBIX_EINPUT, naming the option or key and its allowed range) a case
+ * without a TMD, TMDs given an explicit k or c, tmd.tune_to = damaged, and
+ * options out of range; VBIX_ECANCEL when progress says stop. */
+int vbix_design(const vbix_params *base, const vbix_design_opts *o, vbix_design_result *res, vbix_error *err);
+
+/* "nominal" / "robust" records (over vbix_design_point) and the table over
+ * crack depth (over vbix_design_row); a NULL unit is the response's. */
+extern const vbix_schema vbix_schema_design_point;
+extern const vbix_schema vbix_schema_design_row;
 
 #endif
