@@ -480,8 +480,10 @@ static int check_base(const vbix_params *base, const vbix_design_opts *o, vbix_e
 				 p.tmd_count, p.tmd_mu);
 	for (int i = 0; i < p.tmd_count; i++)
 		if (!isnan(p.tmd[i].k) || !isnan(p.tmd[i].c)) {
-			char key[16];
-			snprintf(key, sizeof key, i ? "tmd%d.%c" : "tmd.%c", i + 1, isnan(p.tmd[i].k) ? 'c' : 'k');
+			char key[16], num[8] = "";
+			if (i)
+				snprintf(num, sizeof num, "%d", i + 1);
+			snprintf(key, sizeof key, "tmd%s.%c", num, isnan(p.tmd[i].k) ? 'c' : 'k');
 			return vbix_fail(err, VBIX_EINPUT,
 					 "design: %s is given (%g); the design chooses every TMD's k and c (set it "
 					 "to auto)",
@@ -592,8 +594,16 @@ int vbix_design(const vbix_params *base, const vbix_design_opts *opts, vbix_desi
 		rc = grid_stage(&S, &fixed, &e, err);
 	}
 	if (!rc) {
+		/* the search starts from the better of the grid's best and the
+		 * nominal design (when inside the grid's box: the fixed variables equal), so the robust design
+		 * is never worse than the nominal one */
 		res->grid_best = e->pt;
-		rc = compass(&S, e->d, res, err);
+		const evaluated *nom = find_done(&S, &nominal);
+		int inside = 1;
+		for (int v = 0; v < NVAR; v++)
+			inside &= S.searched[v] ? nominal.x[v] >= var_axis(o, v)->lo && nominal.x[v] <= var_axis(o, v)->hi
+					       : nominal.x[v] == fixed.x[v];
+		rc = compass(&S, inside && nom->pt.objective < e->pt.objective ? nominal : e->d, res, err);
 	}
 	if (!rc) {
 		design r = {{res->robust.nu, res->robust.zeta, res->robust.beta}};

@@ -5,3 +5,4 @@ add_test(NAME cli_writes COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/writes.sh $<TARG
 add_test(NAME cli_road COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/road.sh $<TARGET_FILE:vbix>)
 add_test(NAME cli_stats COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/stats.sh $<TARGET_FILE:vbix>)
 add_test(NAME cli_shards COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/shards.sh $<TARGET_FILE:vbix>)
+add_test(NAME cli_design COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/design.sh $<TARGET_FILE:vbix>)
