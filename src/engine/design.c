@@ -413,11 +413,11 @@ static int check_axis(const vbix_design_axis *a, const char *name, double lo, do
 {
 	int ok_lo = lo_open ? a->lo > lo : a->lo >= lo, ok_hi = hi_open ? a->hi < hi : a->hi <= hi;
 	if (!(isfinite(a->lo) && isfinite(a->hi) && ok_lo && ok_hi && a->lo <= a->hi))
-		return vbix_fail(err, VBIX_EINPUT, "design %s = %g..%g: allowed %s%g, %g%s with low <= high", name,
+		return vbix_fail(err, VBIX_EINPUT, "%s = %g..%g: allowed %s%g, %g%s with low <= high", name,
 				 a->lo, a->hi, lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
 	if (a->n < 1 || a->n > VBIX_DESIGN_MAX_GRID || (a->n == 1) != (a->lo == a->hi))
 		return vbix_fail(err, VBIX_EINPUT,
-				 "design %s: %d grid values over %g..%g: allowed 2..%d over a range, or 1 when "
+				 "%s: %d grid values over %g..%g: allowed 2..%d over a range, or 1 when "
 				 "low = high",
 				 name, a->n, a->lo, a->hi, VBIX_DESIGN_MAX_GRID);
 	return VBIX_OK;
@@ -426,27 +426,27 @@ static int check_axis(const vbix_design_axis *a, const char *name, double lo, do
 static int check_opts(const vbix_design_opts *o, int several, vbix_error *err)
 {
 	if (o->response < 0 || o->response >= VBIX_NPEAK)
-		return vbix_fail(err, VBIX_EINPUT, "design response %d: allowed 0..%d (bridge_disp .. shear)",
+		return vbix_fail(err, VBIX_EINPUT, "response %d: allowed 0..%d (bridge_disp .. shear)",
 				 o->response, VBIX_NPEAK - 1);
 	if (o->phase < 0 || o->phase > VBIX_PHASE_OVERALL)
-		return vbix_fail(err, VBIX_EINPUT, "design phase %d: allowed passage, free or overall", o->phase);
+		return vbix_fail(err, VBIX_EINPUT, "phase %d: allowed passage, free or overall", o->phase);
 	if (o->objective != VBIX_OBJECTIVE_PEAK && o->objective != VBIX_OBJECTIVE_CONTROL)
-		return vbix_fail(err, VBIX_EINPUT, "design objective %d: allowed peak or control", o->objective);
+		return vbix_fail(err, VBIX_EINPUT, "objective %d: allowed peak or control", o->objective);
 	if (!(o->delta_max > 0 && o->delta_max <= DELTA_MAX_LIMIT))
-		return vbix_fail(err, VBIX_EINPUT, "design delta_max = %g: allowed (0, %g] (crack depth ratio c/h)",
+		return vbix_fail(err, VBIX_EINPUT, "delta_max = %g: allowed (0, %g] (crack depth ratio c/h)",
 				 o->delta_max, DELTA_MAX_LIMIT);
 	if (o->ndepth < 2 || o->ndepth > VBIX_DESIGN_MAX_DEPTHS)
-		return vbix_fail(err, VBIX_EINPUT, "design depths = %d: allowed 2..%d (0 to delta_max evenly)",
+		return vbix_fail(err, VBIX_EINPUT, "depths = %d: allowed 2..%d (0 to delta_max evenly)",
 				 o->ndepth, VBIX_DESIGN_MAX_DEPTHS);
 	if (o->nspeed < 0 || o->nspeed > VBIX_DESIGN_MAX_SPEEDS)
-		return vbix_fail(err, VBIX_EINPUT, "design speeds: %d given, allowed 0..%d", o->nspeed,
+		return vbix_fail(err, VBIX_EINPUT, "speeds: %d given, allowed 0..%d", o->nspeed,
 				 VBIX_DESIGN_MAX_SPEEDS);
 	for (int i = 0; i < o->nspeed; i++)
 		if (!(o->speed[i] > 0 && isfinite(o->speed[i])))
-			return vbix_fail(err, VBIX_EINPUT, "design speed %d = %g m/s: allowed a finite speed > 0 m/s",
+			return vbix_fail(err, VBIX_EINPUT, "speed %d = %g m/s: allowed a finite speed > 0 m/s",
 					 i + 1, o->speed[i]);
 	if (o->nseed < 0 || o->nseed > VBIX_DESIGN_MAX_SEEDS)
-		return vbix_fail(err, VBIX_EINPUT, "design seeds = %d: allowed 0..%d", o->nseed,
+		return vbix_fail(err, VBIX_EINPUT, "seeds = %d: allowed 0..%d", o->nseed,
 				 VBIX_DESIGN_MAX_SEEDS);
 	int rc = check_axis(&o->nu, "nu", 0, 2, 1, 0, err);
 	if (!rc)
@@ -458,10 +458,10 @@ static int check_opts(const vbix_design_opts *o, int several, vbix_error *err)
 	const double tol[NVAR] = {o->tol_nu, o->tol_zeta, o->tol_beta};
 	for (int v = 0; v < NVAR; v++)
 		if (!(tol[v] > 0 && tol[v] < 1))
-			return vbix_fail(err, VBIX_EINPUT, "design tolerance of %s = %g: allowed (0, 1)", var_opts[v],
+			return vbix_fail(err, VBIX_EINPUT, "tolerance of %s = %g: allowed (0, 1)", var_opts[v],
 					 tol[v]);
 	if (o->max_iter < 0 || o->max_iter > MAX_ITER_LIMIT)
-		return vbix_fail(err, VBIX_EINPUT, "design max_iter = %d: allowed 0..%d", o->max_iter,
+		return vbix_fail(err, VBIX_EINPUT, "max_iter = %d: allowed 0..%d", o->max_iter,
 				 MAX_ITER_LIMIT);
 	return VBIX_OK;
 }
@@ -476,7 +476,7 @@ static int check_base(const vbix_params *base, const vbix_design_opts *o, vbix_e
 	if (rc)
 		return rc;
 	if (p.tmd_count < 1 || !(p.tmd_mu > 0 || !isnan(p.tmd[0].mass)))
-		return vbix_fail(err, VBIX_EINPUT, "design: no TMD to design (tmd.count = %d, tmd.mu = %g)",
+		return vbix_fail(err, VBIX_EINPUT, "no TMD to design (tmd.count = %d, tmd.mu = %g)",
 				 p.tmd_count, p.tmd_mu);
 	for (int i = 0; i < p.tmd_count; i++)
 		if (!isnan(p.tmd[i].k) || !isnan(p.tmd[i].c)) {
@@ -485,18 +485,18 @@ static int check_base(const vbix_params *base, const vbix_design_opts *o, vbix_e
 				snprintf(num, sizeof num, "%d", i + 1);
 			snprintf(key, sizeof key, "tmd%s.%c", num, isnan(p.tmd[i].k) ? 'c' : 'k');
 			return vbix_fail(err, VBIX_EINPUT,
-					 "design: %s is given (%g); the design chooses every TMD's k and c (set it "
+					 "%s is given (%g); the design chooses every TMD's k and c (set it "
 					 "to auto)",
 					 key, isnan(p.tmd[i].k) ? p.tmd[i].c : p.tmd[i].k);
 		}
 	if (p.tmd_tune_to == VBIX_TUNE_TO_DAMAGED)
 		return vbix_fail(err, VBIX_EINPUT,
-				 "design: tmd.tune_to = damaged re-tunes the TMD at every crack depth; a robust "
+				 "tmd.tune_to = damaged re-tunes the TMD at every crack depth; a robust "
 				 "design is one TMD for all of them (set tmd.tune_to = intact)");
 	const int rough = p.road_class != 0 || p.road_gd > 0;
 	if (o->nseed > 1 && (!rough || p.road_file[0]))
 		return vbix_fail(err, VBIX_EINPUT,
-				 "design seeds = %d: road seeds need a generated rough road (road.class or "
+				 "seeds = %d: road seeds need a generated rough road (road.class or "
 				 "road.gd; no road.file)",
 				 o->nseed);
 	return VBIX_OK;
@@ -525,10 +525,10 @@ static int scenario_axes(search *S, vbix_error *err)
 		S->nscen *= (size_t)ax->n;
 	}
 	if (S->nscen > VBIX_SWEEP_MAX_ROWS)
-		return vbix_fail(err, VBIX_EINPUT, "design: %zu scenarios (depths x speeds x seeds), more than %d",
+		return vbix_fail(err, VBIX_EINPUT, "%zu scenarios (depths x speeds x seeds), more than %d",
 				 S->nscen, VBIX_SWEEP_MAX_ROWS);
 	if (S->scen[S->nscen_axes - 1].key[0] == 'r' && S->base->road_seed + o->nseed - 1.0 > 2147483647.0)
-		return vbix_fail(err, VBIX_EINPUT, "design seeds = %d from road.seed = %d pass the largest seed",
+		return vbix_fail(err, VBIX_EINPUT, "seeds = %d from road.seed = %d pass the largest seed",
 				 o->nseed, S->base->road_seed);
 	return VBIX_OK;
 }
@@ -578,7 +578,7 @@ int vbix_design(const vbix_params *base, const vbix_design_opts *opts, vbix_desi
 		grid *= S.searched[v] ? (size_t)var_axis(o, v)->n : 1;
 	if (!rc && grid * S.nscen > VBIX_SWEEP_MAX_ROWS)
 		rc = vbix_fail(err, VBIX_EINPUT,
-			       "design: the grid's %zu designs x %zu scenarios are %zu runs, more than %d; use "
+			       "the grid's %zu designs x %zu scenarios are %zu runs, more than %d; use "
 			       "fewer grid values, depths, speeds or seeds",
 			       grid, S.nscen, grid * S.nscen, VBIX_SWEEP_MAX_ROWS);
 	/* the fixed variables: the grid's single value, beta without a spread */

@@ -21,6 +21,7 @@ add_library(vbix_lua STATIC
   lvbix_push.c
   lvbix_model.c
   lvbix_sweep.c
+  lvbix_design.c
   lvbix_out.c
   lvbix_decl.c
   scenario.c

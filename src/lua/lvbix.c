@@ -215,6 +215,7 @@ int luaopen_vbix(lua_State *L)
 		{"presets", l_presets},
 		{"preset_description", l_preset_description},
 		{"sweep", l_sweep},
+		{"design", vbl_design},
 		{"write_csv", vbl_write_csv},
 		{"write_json", vbl_write_json},
 		{"write_text", vbl_write_text},

@@ -138,6 +138,12 @@ int vbl_sweep(lua_State *L);
  * the output directory, into p; raises fname: message. */
 void vbl_load_preset(lua_State *L, const char *name, vbix_params *p, const char *fname);
 
+/* ---- lvbix_design.c ---- */
+
+/* vbix.design{model = m, ...} and m:design{...}: the robust TMD design. */
+int vbl_design(lua_State *L);
+int vbl_model_design(lua_State *L);
+
 /* ---- lvbix_out.c: output files and plots ---- */
 
 int vbl_write_csv(lua_State *L);

@@ -583,6 +583,7 @@ void vbl_model_register(lua_State *L)
 		{"simulate", m_simulate},
 		{"envelope", m_envelope},
 		{"sweep", vbl_sweep},
+		{"design", vbl_model_design},
 		{NULL, NULL},
 	};
 	luaL_newmetatable(L, VBL_MODEL_MT);

@@ -32,7 +32,7 @@ expect 2 "--depths 1: allowed an integer 2..101" "${small[@]}" --depths 1
 expect 2 "--response speed: allowed bridge_disp\|" "${small[@]}" --response speed
 expect 2 "--phase always: allowed passage\|free\|overall" "${small[@]}" --phase always
 expect 2 "--nu 0.6:1.0: allowed LO:HI:N" "${small[@]}" --nu 0.6:1.0
-expect 2 "design nu = 0.6..3: allowed \(0, 2\]" "${small[@]}" --nu 0.6:3:4
+expect 2 "nu = 0.6..3: allowed \(0, 2\]" "${small[@]}" --nu 0.6:3:4
 expect 2 "--speeds fast: .*vehicle.v0" "${small[@]}" --speeds fast
 expect 2 "seeds = 4: road seeds need a generated rough road" "${small[@]}" --seeds 4
 expect 2 "tmd.tune_to = damaged" "${small[@]}" --set tmd.tune_to=damaged
