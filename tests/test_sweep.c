@@ -5,6 +5,7 @@
  * a sweep shares between rows with the same beam (modes_cache.c) give each
  * row what a model of its own would, bit for bit, beyond the cache's size. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 

@@ -338,7 +338,7 @@ static const char *row_unit(const char *unit, double peak, double *scale, char *
 	if (unit[0] != 'm' || (unit[1] && unit[1] != '/'))
 		return shown;
 	static const char *const prefix[] = {"", "m", "u"};
-	char rest[16];
+	char rest[8]; /* "/s", "/s^2" */
 	snprintf(rest, sizeof rest, "%s", shown + (*scale > 1.0 ? 2 : 1)); /* after "mm" or "m" */
 	int level = *scale > 1.0 ? 1 : 0;
 	double v = fabs(peak) * *scale;

@@ -105,7 +105,8 @@ static void load_vehicles(tui_ui *u)
 		int vm = p.vehicle_model >= 0 && p.vehicle_model < 5 ? p.vehicle_model : 0;
 		if (vm == VBIX_VEHICLE_QUARTER_CAR && strcmp(names[i], VBIX_DEFAULT_PRESET))
 			continue;
-		snprintf(u->veh_names[u->nveh], sizeof u->veh_names[0], "%s", names[i]);
+		if (snprintf(u->veh_names[u->nveh], sizeof u->veh_names[0], "%s", names[i]) >= (int)sizeof u->veh_names[0])
+			continue; /* a name too long to show whole */
 		snprintf(u->veh_desc[u->nveh], sizeof u->veh_desc[0], "%s, %.0f km/h", models[vm], 3.6 * p.v0);
 		if (!strcmp(names[i], u->app->preset))
 			u->veh_sel = u->nveh;

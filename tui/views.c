@@ -154,7 +154,7 @@ char *tui_vehicle_render(const vbix_model *m, const char (*names)[64], const cha
 	/* the axles to scale along the row, the front (axle 1) on the right */
 	double len = d[na - 1] > 0 ? d[na - 1] : 1;
 	int x0 = 2, x1 = w - 3;
-	int col[VBIX_MAX_AXLES];
+	int col[VBIX_MAX_AXLES] = {0};
 	for (int a = 0; a < na; a++)
 		col[a] = na > 1 ? x1 - (int)lround(d[a] / len * (x1 - x0)) : (x0 + x1) / 2;
 	for (int c = col[na - 1] - 1; c <= col[0] + 1; c++)

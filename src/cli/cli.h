@@ -128,6 +128,7 @@ int cmd_script(int argc, char **argv); /* cli_script.c */
 int cmd_merge(int argc, char **argv);  /* cli_merge.c */
 int cmd_driveby(int argc, char **argv); /* cli_driveby.c */
 int cmd_frf(int argc, char **argv);     /* cli_frf.c */
+int cmd_design(int argc, char **argv); /* cli_design.c */
 
 /* Reduces sweep rows over the axis `over` (NULL = road.seed) and writes the
  * statistics to path (CSV, or JSON when json) for command cmd; reports

@@ -22,6 +22,7 @@ add_library(vbix_engine STATIC
   history.c
   run.c
   sweep.c
+  design.c
   stats.c
   schema.c
   spectrum.c

@@ -414,7 +414,7 @@ int road_new_iso(const road_iso_spec *s, double x_lo, double x_hi, road_surface 
 		*out = r;
 		return VBIX_OK;
 	}
-	size_t m;
+	size_t m = 0;
 	double dx_max = fmin(s->dx, 0.1 / s->n_max);
 	double span = x_hi - x_lo + s->patch + 6.0 * dx_max;
 	rc = plan(r, s, span, &m, err);

@@ -142,6 +142,11 @@ void vbl_load_preset(lua_State *L, const char *name, vbix_params *p, const char 
 
 int vbl_driveby(lua_State *L);
 int vbl_frf(lua_State *L);
+/* ---- lvbix_design.c ---- */
+
+/* vbix.design{model = m, ...} and m:design{...}: the robust TMD design. */
+int vbl_design(lua_State *L);
+int vbl_model_design(lua_State *L);
 
 /* ---- lvbix_out.c: output files and plots ---- */
 

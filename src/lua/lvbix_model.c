@@ -585,6 +585,7 @@ void vbl_model_register(lua_State *L)
 		{"sweep", vbl_sweep},
 		{"driveby", vbl_driveby},
 		{"frf", vbl_frf},
+		{"design", vbl_model_design},
 		{NULL, NULL},
 	};
 	luaL_newmetatable(L, VBL_MODEL_MT);

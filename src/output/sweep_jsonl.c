@@ -478,7 +478,7 @@ static int read_row(const char *line, size_t len, const char *name, long lineno,
 	if (json_parse(line, len, &j, why, sizeof why))
 		return line_fail(err, name, lineno, "not a JSON row", why);
 	const json_value *spec = json_get(j, "spec"), *cases = json_get(j, "cases"), *msg = json_get(j, "error");
-	long long index, status;
+	long long index = 0, status = 0;
 	const char *bad = NULL;
 	int rc = VBIX_OK;
 	memset(row, 0, sizeof *row);
