@@ -23,7 +23,24 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/vbix-tui-XXXXXX")
 mkdir -p "$WORK/empty-path"
 FAILS=0
 
-T() { tmux -L "$SOCK" "$@"; }
+# T ARGS...: tmux on this test's own server. kill-server waits until the
+# server process has gone: it exits after the command returns, and a new
+# session started meanwhile reaches the dying server and fails with "server
+# exited unexpectedly" (seen on loaded machines).
+T() {
+	if [ "${1:-}" != kill-server ]; then
+		tmux -L "$SOCK" "$@"
+		return
+	fi
+	local pid rc=0 n=0
+	pid=$(tmux -L "$SOCK" display-message -p '#{pid}' 2>/dev/null) || pid=""
+	tmux -L "$SOCK" kill-server || rc=$?
+	while [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && [ $n -lt 500 ]; do
+		sleep 0.02
+		n=$((n + 1))
+	done
+	return $rc
+}
 
 cleanup() {
 	T kill-server >/dev/null 2>&1
