@@ -133,14 +133,16 @@ int tui_pin_lines(const tui_pin *pin, const vbix_model *m, const vbix_run_result
 	const vbix_run_result *a = &pin->res;
 	static const struct {
 		int q;
-		const char *label;
+		const char *label, *narrow; /* narrow: where label would lose its unit */
 		double k;
-	} peaks[] = {{VBIX_BRIDGE_DISP, "bridge disp mm", 1e3}, {VBIX_BRIDGE_ACC, "bridge acc m/s2", 1},
-		     {VBIX_BODY_ACC, "body acc m/s2", 1},     {VBIX_MOMENT, "moment kNm", 1e-3}};
+	} peaks[] = {{VBIX_BRIDGE_DISP, "bridge disp mm", "br. disp mm", 1e3},
+		     {VBIX_BRIDGE_ACC, "bridge acc m/s2", "br. acc m/s2", 1},
+		     {VBIX_BODY_ACC, "body acc m/s2", "body acc m/s2", 1},
+		     {VBIX_MOMENT, "moment kNm", "moment kNm", 1e-3}};
 	for (size_t i = 0; i < sizeof peaks / sizeof peaks[0]; i++) {
 		int q = peaks[i].q;
-		row(lines, &n, max, width, peaks[i].label, a->no_tmd.overall.v[q], r->no_tmd.overall.v[q], peaks[i].k,
-		    0);
+		const char *label = (int)strlen(peaks[i].label) <= lw ? peaks[i].label : peaks[i].narrow;
+		row(lines, &n, max, width, label, a->no_tmd.overall.v[q], r->no_tmd.overall.v[q], peaks[i].k, 0);
 		if (a->has_tmd || r->has_tmd)
 			row(lines, &n, max, width, "  with TMD", a->has_tmd ? a->tmd.overall.v[q] : NAN,
 			    r->has_tmd ? r->tmd.overall.v[q] : NAN, peaks[i].k, 0);

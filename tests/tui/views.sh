@@ -87,6 +87,8 @@ for SIZE in 80x24 120x40; do
 	wait_for " crack.depth 0.4 -> 0.41"
 	wait_for "A no TMD"
 	row "bridge disp mm" | grep -qE "[0-9.]+ +[0-9.]+ +[-+][0-9.]+%" || fail "$SIZE: A B diff columns"
+	# a narrow pane shortens the label, never its unit (was "bridge acc m/s")
+	row " acc m/s2 " | grep -qE "^ *(bridge|br\.) acc m/s2 +[0-9.]+ +[0-9.]+" || fail "$SIZE: the bridge acceleration row lost its unit"
 	save compare
 	ok "$SIZE compare: $(row 'bridge disp mm')"
 	# ---- explain ----
