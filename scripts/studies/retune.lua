@@ -6,14 +6,19 @@
 -- which is what tmd.tune_to = damaged does with the modal omega_d), and
 -- the table shows the control recovered at each depth.
 --
--- Hook: identified_frequency(m) gives the damaged frequency used for the
--- re-tuning. It returns the cracked beam's modal f1 now; a frequency
--- identified from a passing vehicle (drive-by) can replace it without
--- changing the rest. Writes retune.csv and retune.png.
+-- identified_frequency(m) gives the damaged frequency used for the
+-- re-tuning: by default identified by drive-by (docs/physics.md §13.1), the
+-- quarter car crossing at identify_speed, the shift of the identified
+-- frequency between the healthy and the cracked beam added to the intact
+-- f1; identify = modal uses the cracked beam's modal f1 (what the
+-- re-tuning would be with the frequency known exactly). Writes retune.csv
+-- and retune.png.
 local P = vbix.params{
 	description = "Re-tuning the TMD to the damaged frequency: the control recovered at each crack depth",
 	{"response", "bridge_acc", "", "peak used for the control", choices = {"bridge_disp", "bridge_vel",
 		"bridge_acc", "body_acc", "wheel_acc", "moment"}},
+	{"identify", "driveby", "", "where the damaged frequency comes from", choices = {"driveby", "modal"}},
+	{"identify_speed", 5, "m/s", "speed of the drive-by passage that identifies it"},
 	{"fast", false, "", "three modes and three depths"},
 }
 
@@ -22,9 +27,13 @@ local depths = P.fast and {0, 0.2, 0.35} or vbix.range(0, 0.35, 0.05)
 local f_u = base:with{crack = {depth = 0}}:modes()[1].f_hz
 local nu = base:with{crack = {depth = 0}}:tmds()[1].nu
 
--- the damaged frequency the re-tuning uses, Hz (the drive-by hook)
+-- the damaged frequency the re-tuning uses, Hz
 local function identified_frequency(m)
-	return m:modes()[1].f_hz
+	if P.identify == "modal" then
+		return m:modes()[1].f_hz
+	end
+	local d = m:with{vehicle = {v0 = P.identify_speed}}:driveby{}
+	return f_u + d.damage.shift.mean
 end
 
 local rows, ctl_n, ctl_r = {}, {}, {}
@@ -39,7 +48,9 @@ for i, cdr in ipairs(depths) do
 		rn.cases.tmd.overall[P.response], rr.cases.tmd.overall[P.response], ctl_n[i], ctl_r[i],
 		ctl_r[i] - ctl_n[i]}
 end
-vbix.printf("Intact f1 = %.4f Hz, nu = %.5f; the re-tuned TMD sits at nu f_d. Peaks of %s:", f_u, nu, P.response)
+vbix.printf("Intact f1 = %.4f Hz, nu = %.5f; f_d %s; the re-tuned TMD sits at nu f_d. Peaks of %s:", f_u, nu,
+	P.identify == "modal" and "modal" or string.format("identified by drive-by at %g m/s", P.identify_speed),
+	P.response)
 local header = {"CDR", "f_d (Hz)", "TMD f (Hz)", "re-tuned f (Hz)", "no TMD", "intact-tuned", "re-tuned",
 	"control intact-tuned (%)", "control re-tuned (%)", "recovered (points)"}
 vbix.print_table(header, rows, {"%.2f", "%.4f", "%.4f", "%.4f", "%.5g", "%.5g", "%.5g", "%.2f", "%.2f", "%+.2f"})

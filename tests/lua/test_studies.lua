@@ -1,7 +1,7 @@
 -- The study scenarios (scripts/studies/) against references of their own.
 -- Trusted (it runs vbix and reads files):
 --   vbix script --trust tests/lua/test_studies.lua -- VBIX_BINARY SCRIPTS_DIR TESTS_LUA_DIR WORK_DIR [PART]
--- PART = classes | truck5 | envelope (default all).
+-- PART = classes | truck5 | envelope | retune (default all).
 local vbix_bin, scripts, here, work, part = arg[1], arg[2], arg[3], arg[4], arg[5]
 assert(vbix_bin and scripts and here and work, "usage: test_studies.lua -- VBIX SCRIPTS TESTS_LUA WORK [PART]")
 local json = dofile(here .. "/json.lua")
@@ -155,6 +155,27 @@ if not part or part == "envelope" then
 		worst[1], worst[2], worst[3])
 	check(worst[1] < 1e-3, "M_max is the static envelope within 0.1 % of W L / 4")
 	check(worst[2] < 1e-3 and worst[3] < 1e-3, "V_max, V_min are the static envelopes within 0.1 % of W")
+end
+
+if not part or part == "retune" then
+	-- modal: f_d is the cracked beam's f1 (vbix modes), the re-tuned TMD
+	-- the one tmd.tune_to = damaged designs (vbix run)
+	run(string.format("%s script %s/studies/retune.lua --set fast=true --set identify=modal --out-dir %s/modal",
+		vbix_bin, scripts, out))
+	local _, r = read_csv(out .. "/modal/retune.csv")
+	check(#r == 3, "3 depths")
+	local md = json.decode(run(vbix_bin .. " modes --set sim.modes=3 --set crack.depth=0.35 --json"))
+	local tt = json.decode(run(vbix_bin .. " run --set sim.modes=3 --set crack.depth=0.35 --set tmd.tune_to=damaged --json"))
+	near(r[3][2], md.modes[1].f_hz, 1e-4, "modal f_d at CDR 0.35 = vbix modes f1")
+	near(r[3][4], tt.tmd[1].f_hz, 1e-4, "re-tuned TMD f = tmd.tune_to=damaged's")
+	-- drive-by: no shift on the intact beam, a drop on the cracked one of
+	-- the modal shift's sign and order (§13.1: about half at 5 m/s)
+	run(string.format("%s script %s/studies/retune.lua --set fast=true --out-dir %s/driveby", vbix_bin, scripts, out))
+	local _, d = read_csv(out .. "/driveby/retune.csv")
+	near(d[1][2], r[1][2], 1e-9, "identified f_d at CDR 0 = the intact f1")
+	local shift, modal = d[3][2] - d[1][2], r[3][2] - r[1][2]
+	vbix.printf("retune: drive-by shift %.4f Hz, modal %.4f Hz at CDR 0.35", shift, modal)
+	check(shift < 0 and shift > 1.5 * modal and shift < 0.2 * modal, "drive-by shift between 0.2 and 1.5 x the modal")
 end
 
 vbix.printf("%d checks passed, %d failed", passed, failed)

@@ -178,7 +178,7 @@ add_test(NAME lua_road
          WORKING_DIRECTORY ${LUA_W})
 
 # the study scenarios (scripts/studies/) against the CLI and closed forms
-foreach(part classes truck5 envelope)
+foreach(part classes truck5 envelope retune)
   add_test(NAME lua_studies_${part}
            COMMAND ${VBIX_BIN} script --trust ${LUA_T}/test_studies.lua -- ${VBIX_BIN} ${CMAKE_SOURCE_DIR}/scripts ${LUA_T} ${LUA_W} ${part}
            WORKING_DIRECTORY ${LUA_W})
