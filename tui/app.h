@@ -21,6 +21,9 @@ enum {
 	TUI_VIEW_MODES,    /* mode shapes, intact against cracked (views.h) */
 	TUI_VIEW_ROAD,     /* the road profile */
 	TUI_VIEW_VEHICLE,  /* the vehicle and the vehicle presets */
+	TUI_VIEW_DRIVEBY,  /* the drive-by spectra (engviews.h) */
+	TUI_VIEW_FRF,      /* the receptance, intact / cracked / TMD */
+	TUI_VIEW_DESIGN,   /* the robust TMD design, on Enter */
 	TUI_NVIEWS
 };
 #define TUI_SEED_LAT 1024

@@ -41,7 +41,7 @@ static const tui_key keys[] = {
 	{{'n', KEY_F(5), 0}, "n N F5", TUI_A_NEXT_QUANT, "Plot", "plot the next / previous quantity"},
 	{{'N', 0}, "N", TUI_A_PREV_QUANT, NULL, NULL},
 	{{'v', KEY_F(4), 0}, "v V F4", TUI_A_VIEW, "View",
-	 "time, sweeps, envelopes, crossing, modes, road, vehicle"},
+	 "time sweep env cross modes road vehicle driveby FRF TMD"},
 	{{'V', 0}, "V", TUI_A_VIEW_PREV, NULL, NULL},
 	{{'b', 0}, "b Space , . { }", TUI_A_CROSSING, "Bridge",
 	 "the crossing: b view, Space play, ,/. step, {/} speed"},

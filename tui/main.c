@@ -143,6 +143,7 @@ int cmd_tui(int argc, char **argv)
 	u->debug_timing = debug_timing;
 	char msg[256];
 	u->cross_serial = -1;
+	u->db_serial = u->des_serial = -1;
 	u->cross_speed = 2; /* a quarter of real time */
 	u->gfx = tui_gfx_choose(getenv("VBIX_GRAPHICS"), 300, msg, sizeof msg);
 	if (u->gfx < 0 || tui_trace_open(&u->trace, msg, sizeof msg) ||

@@ -37,6 +37,9 @@ const char *ui_view_name(int v)
 	       : v == TUI_VIEW_MODES      ? "mode shapes"
 	       : v == TUI_VIEW_ROAD       ? "road profile"
 	       : v == TUI_VIEW_VEHICLE    ? "vehicle"
+	       : v == TUI_VIEW_DRIVEBY    ? "drive-by spectra"
+	       : v == TUI_VIEW_FRF        ? "FRF"
+	       : v == TUI_VIEW_DESIGN     ? "robust TMD"
 					  : "time";
 }
 

@@ -10,6 +10,7 @@
 #include "explain.h"
 #include "graphics.h"
 #include "views.h"
+#include "engviews.h"
 #include "export.h"
 #include "format.h"
 #include "gnuplot.h"
@@ -101,6 +102,9 @@ typedef struct {
 	double cross_t;    /* s, simulated time shown */
 	double cross_wall; /* tui_now_ms of the last tick */
 	/* the modes view's mode (0-based); the vehicle view's presets */
+	/* the drive-by and the TMD design views: their jobs and results */
+	tui_engjob db, des;
+	int db_serial, des_serial; /* the case shown, -1 none */
 	int mode_sel;
 	char veh_names[UI_MAX_VEHICLES][64];
 	char veh_desc[UI_MAX_VEHICLES][96];

@@ -114,6 +114,100 @@ static void load_vehicles(tui_ui *u)
 	}
 }
 
+/* Takes a finished drive-by or design job: *shown becomes the case it was
+ * for, a failure goes to the status line. */
+static void engjob_poll(tui_ui *u, tui_engjob *j, int *shown)
+{
+	if (!tui_worker_poll(&j->w))
+		return;
+	*shown = j->serial;
+	if (j->w.rc)
+		ui_say(u, UI_MSG_ERROR, "%s", j->w.err.msg);
+}
+
+/* Starts j for the current case; a failure to start is kept as the job's. */
+static void engjob_run(tui_ui *u, tui_engjob *j, int kind, int *shown)
+{
+	vbix_error err;
+	if (tui_engjob_start(j, kind, &u->app->params, u->app->serial, &err)) {
+		j->w.rc = -1;
+		j->w.err = err;
+		*shown = u->app->serial;
+		ui_say(u, UI_MSG_ERROR, "%s", err.msg);
+	}
+}
+
+/* The drive-by spectra of the current case, computed on a worker. */
+static int driveby_view(tui_ui *u, int w, int h)
+{
+	tui_app *a = u->app;
+	char buf[300];
+	snprintf(u->plot_title, sizeof u->plot_title, "Drive-by spectra: body and contact acceleration");
+	engjob_poll(u, &u->db, &u->db_serial);
+	if (u->db_serial != a->serial && !tui_worker_running(&u->db.w))
+		engjob_run(u, &u->db, TUI_ENGJOB_DRIVEBY, &u->db_serial);
+	if (tui_worker_running(&u->db.w)) {
+		u->plot_busy = 1;
+		u->plot_dirty = 1;
+		u->plot_text = strdup("\n\n  computing the drive-by spectra ...\n");
+		return 1;
+	}
+	if (u->db.w.rc) {
+		snprintf(buf, sizeof buf, "\n\n  no drive-by: %s\n", u->db.w.err.msg);
+		u->plot_text = strdup(buf);
+	} else
+		u->plot_text = tui_driveby_render(&u->db.db, w, h);
+	u->plot_serial = a->serial;
+	return 1;
+}
+
+static int frf_view(tui_ui *u, int w, int h)
+{
+	vbix_error err;
+	char buf[300];
+	snprintf(u->plot_title, sizeof u->plot_title, "FRF: receptance |H| at x_obs (m/N)");
+	u->plot_text = tui_frf_render(u->app->model, w, h, &err);
+	if (!u->plot_text) {
+		ui_say(u, UI_MSG_ERROR, "FRF: %s", err.msg);
+		snprintf(buf, sizeof buf, "\n\n  no FRF: %s\n", err.msg);
+		u->plot_text = strdup(buf);
+	}
+	u->plot_serial = u->app->serial;
+	return 1;
+}
+
+/* The robust TMD design: computed on Enter only (a few seconds). */
+static int design_view(tui_ui *u, int w, int h)
+{
+	tui_app *a = u->app;
+	char state[300] = "";
+	snprintf(u->plot_title, sizeof u->plot_title, "Robust TMD: control vs crack depth (Enter computes)");
+	engjob_poll(u, &u->des, &u->des_serial);
+	const vbix_design_result *r = NULL;
+	if (tui_worker_running(&u->des.w)) {
+		u->plot_busy = 1;
+		u->plot_dirty = 1;
+		snprintf(state, sizeof state, "computing the robust TMD design ...");
+	} else if (u->des_serial == a->serial && u->des.w.rc)
+		snprintf(state, sizeof state, "the design failed: %.250s", u->des.w.err.msg);
+	else if (u->des_serial == a->serial)
+		r = &u->des.des;
+	u->plot_text = tui_design_render(r, state, w, h);
+	u->plot_serial = a->serial;
+	return 1;
+}
+
+static int design_start(tui_ui *u)
+{
+	if (tui_worker_running(&u->des.w))
+		return ui_say(u, UI_MSG_INFO, "the design is computing"), UI_DONE;
+	u->des_serial = -1;
+	engjob_run(u, &u->des, TUI_ENGJOB_DESIGN, &u->des_serial);
+	if (tui_worker_running(&u->des.w))
+		ui_say(u, UI_MSG_INFO, "computing the robust TMD design ...");
+	return UI_DONE | UI_REDRAW;
+}
+
 int ui_text_view(tui_ui *u, int w, int h)
 {
 	tui_app *a = u->app;
@@ -157,6 +251,12 @@ int ui_text_view(tui_ui *u, int w, int h)
 		u->plot_text = tui_vehicle_render(a->model, u->veh_names, u->veh_desc, u->nveh, u->veh_sel, w, h);
 		u->plot_serial = a->serial;
 		return 1;
+	case TUI_VIEW_DRIVEBY:
+		return driveby_view(u, w, h);
+	case TUI_VIEW_FRF:
+		return frf_view(u, w, h);
+	case TUI_VIEW_DESIGN:
+		return design_view(u, w, h);
 	default:
 		return 0;
 	}
@@ -217,7 +317,9 @@ int ui_view_handler(tui_ui *u, enum tui_action act)
 			return UI_PASS;
 		return view_step(u, act == TUI_A_HOME ? -(1 << 20) : 1 << 20);
 	case TUI_A_ENTER:
-		return u->app->view == TUI_VIEW_VEHICLE ? load_vehicle(u) : UI_PASS;
+		return u->app->view == TUI_VIEW_VEHICLE ? load_vehicle(u)
+		       : u->app->view == TUI_VIEW_DESIGN ? design_start(u)
+							 : UI_PASS;
 	default:
 		return UI_PASS;
 	}
@@ -306,6 +408,8 @@ int ui_act_views(tui_ui *u, enum tui_action act)
 		load_vehicles(u);
 		u->focus = TUI_PANE_PLOT; /* Up/Down pick, Enter loads */
 	}
+	if (a->view == TUI_VIEW_DESIGN)
+		u->focus = TUI_PANE_PLOT; /* Enter computes */
 	ui_say(u, UI_MSG_INFO, "view: %s%s", ui_view_name(a->view),
 	       a->view == TUI_VIEW_CROSSING ? " (Space plays, ,/. step, {/} speed)" : "");
 	return UI_DONE | UI_REDRAW;
@@ -343,6 +447,10 @@ void ui_views_free(tui_ui *u)
 	tui_worker_cancel(&u->cross.w);
 	tui_crossing_free(&u->cross.c);
 	tui_crossing_free(&u->crossing);
+	tui_worker_cancel(&u->db.w);
+	tui_worker_cancel(&u->des.w);
+	tui_engjob_free(&u->db);
+	tui_engjob_free(&u->des);
 	tui_pin_clear(&u->pin);
 	free(u->sixel);
 	u->sixel = NULL;

@@ -4,7 +4,8 @@
 # crossing (b: the scale, both beams, the crack, the TMD; Space plays and
 # the slider moves, . steps, Space pauses), the mode shapes (the ratio, the
 # slope jump, the mode shares; . to mode 2), the road profile, the vehicle
-# view (a preset loaded from it), compare (A, a change, the A | B | diff
+# view (a preset loaded from it), the drive-by spectra, the FRF, the
+# robust TMD design (Enter computes it), compare (A, a change, the A | B | diff
 # columns and the parameter diff; c clears), explain (Enter on a results
 # line), the help's second page; then the sixel path (VBIX_GRAPHICS=sixel
 # with gnuplot: the pane's output holds ESC P ... q) and a bad
@@ -74,6 +75,28 @@ for SIZE in 80x24 120x40; do
 	ok "$SIZE vehicle view loads truck2"
 	keys u
 	wait_for "pakrashi"
+	# ---- the drive-by spectra ----
+	keys v
+	wait_for "identified " 20
+	wait_for "F f1 ^ id"
+	save driveby
+	ok "$SIZE drive-by: $(screen | grep -o 'identified [^,]*Hz' | head -1)"
+	# ---- the FRF ----
+	keys v
+	wait_for "# +TMD, log"
+	screen | grep -qE "TMD peaks [0-9.]+ Hz [0-9.e+-]+ m/N" || fail "$SIZE: no TMD peak"
+	screen | grep -qE "  and [0-9.]+ Hz [0-9.e+-]+ m/N" || fail "$SIZE: no second TMD peak"
+	screen | grep -q "#" || fail "$SIZE: no TMD curve"
+	save frf
+	ok "$SIZE FRF: $(screen | grep -o 'TMD peaks.*' | head -1)"
+	# ---- the robust TMD design, on Enter ----
+	keys v
+	wait_for "Enter: compute the robust TMD"
+	keys Enter
+	wait_for "robust  nu " 60
+	wait_for "ctl nom %  ctl rob %"
+	save design
+	ok "$SIZE robust TMD: $(screen | grep -o 'robust  nu [0-9.]* zeta [0-9.]*' | head -1)"
 	# ---- compare ----
 	keys v
 	wait_for "view: time"
