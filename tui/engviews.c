@@ -25,7 +25,7 @@ void tui_design_opts(vbix_design_opts *o)
 	o->zeta.n = 5;
 	o->beta.n = 2;
 	o->max_iter = 12;
-	o->jobs = 2;
+	o->jobs = 1; /* leaves a core to the UI */
 }
 
 static int engjob_fn(tui_worker *w, void *ctx)

@@ -135,6 +135,22 @@ for SIZE in 80x24 120x40; do
 	[ "$(wait_exit)" = 0 ] || fail "$SIZE exit status"
 done
 
+# ---- the new views' errors: a truck (no drive-by) without a TMD (no design) ----
+T kill-server >/dev/null 2>&1
+start 80 24 TERM=vt100 NO_COLOR=1 PATH="$WORK/empty-path" -- --set vehicle.model=truck2 --set tmd.count=0 --seeds 0
+wait_for "bridge disp"
+keys V # from the time plot back to the design, the FRF, the drive-by
+wait_for "Enter: compute the robust TMD"
+keys Enter
+wait_for "the design failed:"
+keys V
+wait_for "no TMD peaks (tmd.count 0)"
+keys V
+wait_for "no drive-by:"
+keys q
+[ "$(wait_exit)" = 0 ] || fail "errors: exit status"
+ok "errors of the drive-by and the design shown, FRF without TMD"
+
 # ---- sixel: gnuplot's sixelgd output reaches the terminal ----
 if command -v gnuplot >/dev/null 2>&1; then
 	T kill-server >/dev/null 2>&1
