@@ -141,7 +141,7 @@ static void engjob_run(tui_ui *u, tui_engjob *j, int kind, int *shown)
 static int driveby_view(tui_ui *u, int w, int h)
 {
 	tui_app *a = u->app;
-	char buf[300];
+	char buf[sizeof(vbix_error) + 32]; /* the whole message */
 	snprintf(u->plot_title, sizeof u->plot_title, "Drive-by spectra: body and contact acceleration");
 	engjob_poll(u, &u->db, &u->db_serial);
 	if (u->db_serial != a->serial && !tui_worker_running(&u->db.w))
@@ -164,7 +164,7 @@ static int driveby_view(tui_ui *u, int w, int h)
 static int frf_view(tui_ui *u, int w, int h)
 {
 	vbix_error err;
-	char buf[300];
+	char buf[sizeof(vbix_error) + 32]; /* the whole message */
 	snprintf(u->plot_title, sizeof u->plot_title, "FRF: receptance |H| at x_obs (m/N)");
 	u->plot_text = tui_frf_render(u->app->model, w, h, &err);
 	if (!u->plot_text) {
