@@ -105,6 +105,7 @@ typedef struct {
 	/* the drive-by and the TMD design views: their jobs and results */
 	tui_engjob db, des;
 	int db_serial, des_serial; /* the case shown, -1 none */
+	int des_told;              /* the status line has said the design ended */
 	int mode_sel;
 	char veh_names[UI_MAX_VEHICLES][64];
 	char veh_desc[UI_MAX_VEHICLES][96];

@@ -192,6 +192,13 @@ static int design_view(tui_ui *u, int w, int h)
 		snprintf(state, sizeof state, "the design failed: %.250s", u->des.w.err.msg);
 	else if (u->des_serial == a->serial)
 		r = &u->des.des;
+	if (!u->des_told && u->des_serial == a->serial && !tui_worker_running(&u->des.w)) {
+		u->des_told = 1; /* replaces "computing ..." */
+		if (u->des.w.rc)
+			ui_say(u, UI_MSG_ERROR, "robust TMD design: %s", u->des.w.err.msg);
+		else
+			ui_say(u, UI_MSG_INFO, "robust TMD design done");
+	}
 	u->plot_text = tui_design_render(r, state, w, h);
 	u->plot_serial = a->serial;
 	return 1;
@@ -202,6 +209,7 @@ static int design_start(tui_ui *u)
 	if (tui_worker_running(&u->des.w))
 		return ui_say(u, UI_MSG_INFO, "the design is computing"), UI_DONE;
 	u->des_serial = -1;
+	u->des_told = 0;
 	engjob_run(u, &u->des, TUI_ENGJOB_DESIGN, &u->des_serial);
 	if (tui_worker_running(&u->des.w))
 		ui_say(u, UI_MSG_INFO, "computing the robust TMD design ...");

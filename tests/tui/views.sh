@@ -95,6 +95,7 @@ for SIZE in 80x24 120x40; do
 	keys Enter
 	wait_for "robust  nu " 60
 	wait_for "ctl nom %  ctl rob %"
+	wait_for "robust TMD design done" # the status line no longer says "computing"
 	save design
 	ok "$SIZE robust TMD: $(screen | grep -o 'robust  nu [0-9.]* zeta [0-9.]*' | head -1)"
 	# ---- compare ----
