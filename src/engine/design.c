@@ -480,10 +480,11 @@ static int check_base(const vbix_params *base, const vbix_design_opts *o, vbix_e
 				 p.tmd_count, p.tmd_mu);
 	for (int i = 0; i < p.tmd_count; i++)
 		if (!isnan(p.tmd[i].k) || !isnan(p.tmd[i].c)) {
-			char key[16], num[8] = "";
+			char key[24];
 			if (i)
-				snprintf(num, sizeof num, "%d", i + 1);
-			snprintf(key, sizeof key, "tmd%s.%c", num, isnan(p.tmd[i].k) ? 'c' : 'k');
+				snprintf(key, sizeof key, "tmd%d.%c", i + 1, isnan(p.tmd[i].k) ? 'c' : 'k');
+			else
+				snprintf(key, sizeof key, "tmd.%c", isnan(p.tmd[i].k) ? 'c' : 'k');
 			return vbix_fail(err, VBIX_EINPUT,
 					 "%s is given (%g); the design chooses every TMD's k and c (set it "
 					 "to auto)",
