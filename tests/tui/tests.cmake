@@ -26,5 +26,9 @@ set_tests_properties(tui_cli_plot tui_smoke tui_e2e tui_e2e_no_gnuplot tui_slow_
   SKIP_RETURN_CODE 77 TIMEOUT 180)
 # the 2 km/h case computes for a while under the sanitizers
 set_tests_properties(tui_exports PROPERTIES TIMEOUT 400)
+# so does the robust TMD design (hundreds of passages) that views.sh waits for
+if(VBIX_SANITIZE)
+  set_tests_properties(tui_views PROPERTIES TIMEOUT 900 ENVIRONMENT "VBIX_TEST_SLOW_S=400")
+endif()
 add_test(NAME tui_scenario_headings COMMAND bash ${VBIX_TUI_TESTS}/scenario_headings.sh $<TARGET_FILE:vbix>)
 set_tests_properties(tui_scenario_headings PROPERTIES TIMEOUT 180)

@@ -72,7 +72,9 @@ for SIZE in 80x24 120x40; do
 	keys Enter
 	wait_for "loaded preset truck2"
 	wait_for "2 axles"
-	ok "$SIZE vehicle view loads truck2"
+	keys u # back to the quarter car: the design below would run on the truck
+	wait_for "1 axle,"
+	ok "$SIZE vehicle view loads truck2, undone"
 	keys u
 	wait_for "pakrashi"
 	# ---- the drive-by spectra ----
@@ -93,7 +95,7 @@ for SIZE in 80x24 120x40; do
 	keys v
 	wait_for "Enter: compute the robust TMD"
 	keys Enter
-	wait_for "robust  nu " 60
+	wait_for "robust  nu " "${VBIX_TEST_SLOW_S:-60}"
 	wait_for "ctl nom %  ctl rob %"
 	wait_for "robust TMD design done" # the status line no longer says "computing"
 	save design
