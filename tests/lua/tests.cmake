@@ -67,6 +67,10 @@ lua_expect(lua_sandbox_max_seconds_lua 5 "loop.lua:2: time limit exceeded \\(1 s
 set_tests_properties(lua_sandbox_pcall_loop lua_sigint_pcall lua_sigint_sweep_pcall lua_sandbox_gc_loop lua_sandbox_gc_later
   lua_sandbox_pattern lua_sandbox_pattern_ok lua_sandbox_engine_loop lua_sandbox_max_seconds
   lua_sandbox_max_seconds_sweep lua_sandbox_max_seconds_lua PROPERTIES TIMEOUT 10)
+# under the sanitizers the engine loop alone takes 7.5 s of the 10 (idle)
+if(VBIX_SANITIZE)
+  set_tests_properties(lua_sandbox_engine_loop PROPERTIES TIMEOUT 60)
+endif()
 
 # values refused, not truncated or turned into NaN/inf (security D9, D14, D15)
 lua_expect(lua_values_refused 0 "^values refused$" -- ${VBIX_BIN} script ${LUA_SB}/values.lua --out-dir ${LUA_W}/values)
