@@ -402,26 +402,39 @@ static void test_non_finite_is_an_error(void)
 
 /* Newmark at a fine step (12 microseconds, its period error 1e-5 on mode
  * 10) against the exact default: every peak of the paper's case, cracked
- * and accelerating, within 0.1 %. */
-static void test_newmark_against_exact(void)
+ * and accelerating, within 0.1 %; and of the free phase of a vehicle that
+ * brakes to a stop on the span (the free vibration with it standing there,
+ * which the exact stepping once took as if it had left the span: wheel
+ * acceleration 180 times too high). */
+static void newmark_against_exact(double acc, int free_no_tmd, const char *what)
 {
 	vbix_params p = pakrashi();
 	p.crack[0].depth = 0.3;
-	p.acc = 1.0;
-	vbix_model *m = build(&p, "exact"), *mn;
+	p.acc = acc;
+	vbix_model *m = build(&p, what), *mn;
 	p.integrator = VBIX_INTEGRATOR_NEWMARK;
 	p.dt = 1.2e-5;
-	mn = build(&p, "Newmark at 12 us");
+	mn = build(&p, what);
 	vbix_run_result a, b;
-	if (m && mn && !run(m, &a, "exact") && !run(mn, &b, "Newmark"))
+	if (m && mn && !run(m, &a, what) && !run(mn, &b, what))
 		for (int i = 0; i < VBIX_NPEAK; i++) {
-			CHECK_CLOSE(a.no_tmd.passage.v[i], b.no_tmd.passage.v[i], 1e-3, 0,
-				    "%s of the passage: exact default step = fine Newmark (no TMD)", vbix_peak_names[i]);
+			const vbix_peaks *an = free_no_tmd ? &a.no_tmd.free : &a.no_tmd.passage;
+			const vbix_peaks *bn = free_no_tmd ? &b.no_tmd.free : &b.no_tmd.passage;
+			CHECK_CLOSE(an->v[i], bn->v[i], 1e-3, 0, "%s: %s of the %s: exact default step = fine Newmark (no TMD)",
+				    what, vbix_peak_names[i], free_no_tmd ? "free phase" : "passage");
 			CHECK_CLOSE(a.tmd.free.v[i], b.tmd.free.v[i], 1e-3, 0,
-				    "%s of the free phase: exact default step = fine Newmark (TMD)", vbix_peak_names[i]);
+				    "%s: %s of the free phase: exact default step = fine Newmark (TMD)", what,
+				    vbix_peak_names[i]);
 		}
 	vbix_model_free(m);
 	vbix_model_free(mn);
+}
+
+static void test_newmark_against_exact(void)
+{
+	newmark_against_exact(1.0, 0, "accelerating");
+	const double v0 = pakrashi().v0;
+	newmark_against_exact(-v0 * v0 / (2 * 30.0), 1, "stopping at 30 m");
 }
 
 int main(void)
@@ -437,5 +450,5 @@ int main(void)
 	test_non_finite_is_an_error();
 	/* the checks a complete run makes (a failed setup is a failed check of
 	 * its own): fewer means some were skipped without a word */
-	return check_summary(138);
+	return check_summary(217);
 }

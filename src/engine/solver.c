@@ -584,6 +584,8 @@ static void modal_force(sys *S)
  * 1 if any axle left. */
 static int leave_span(sys *S)
 {
+	if (S->m->kin.stopped) /* it stays where it stopped */
+		return 0;
 	int left = 0;
 	for (int e = 0; e < S->nax; e++) {
 		link *l = &S->lk[e];
