@@ -87,20 +87,34 @@ static void loads_open(out_state *o, const vbix_model *m, vbix_envelope *env)
 	}
 }
 
-void out_loads(out_state *o, out_sample *s, int in_passage)
+int out_load_count(const out_state *o)
+{
+	return 2 * (o->ld.nsec + (o->env ? o->ld.nenv : 0));
+}
+
+void out_load_values(const out_state *o, const out_sample *s, double *vals)
 {
 	const loads *ld = &o->ld;
-	vbix_case_result *res = o->res;
 	const loads_forces F = {s->nforce, s->force_x, s->force, s->force_g};
 	double dq[VBIX_MAX_MODES];
 	loads_correction(ld, &F, s->q, dq);
-	loads_section(ld, &F, dq, 0, &s->val[VBIX_MOMENT], &s->val[VBIX_SHEAR]);
-	for (int c = 1; c < ld->nsec; c++) {
-		double M, V;
-		loads_section(ld, &F, dq, c, &M, &V);
-		if (M > res->crack_moment[c - 1])
-			res->crack_moment[c - 1] = M;
-	}
+	for (int c = 0; c < ld->nsec; c++)
+		loads_section(ld, &F, dq, c, &vals[2 * c], &vals[2 * c + 1]);
+	if (!o->env)
+		return;
+	vals += 2 * ld->nsec;
+	for (int i = 0; i < ld->nenv; i++)
+		loads_envelope_point(ld, &F, dq, i, &vals[2 * i], &vals[2 * i + 1]);
+}
+
+void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_passage)
+{
+	const loads *ld = &o->ld;
+	vbix_case_result *res = o->res;
+	s->val[VBIX_MOMENT] = vals[0], s->val[VBIX_SHEAR] = vals[1];
+	for (int c = 1; c < ld->nsec; c++)
+		if (vals[2 * c] > res->crack_moment[c - 1])
+			res->crack_moment[c - 1] = vals[2 * c];
 	if (in_passage && s->naxle_force > 0) {
 		/* the axles' static loads where they stand: the moment's DAF */
 		const loads_forces A = {s->naxle_force, s->force_x, s->axle_static, s->force_g};
@@ -111,9 +125,9 @@ void out_loads(out_state *o, out_sample *s, int in_passage)
 	vbix_envelope *e = o->env;
 	if (!e)
 		return;
+	vals += 2 * ld->nsec;
 	for (int i = 0; i < e->n; i++) {
-		double M, V;
-		loads_envelope_point(ld, &F, dq, i, &M, &V);
+		const double M = vals[2 * i], V = vals[2 * i + 1];
 		if (M > e->m_max[i])
 			e->m_max[i] = M;
 		if (M < e->m_min[i])
@@ -123,6 +137,13 @@ void out_loads(out_state *o, out_sample *s, int in_passage)
 		if (V < e->v_min[i])
 			e->v_min[i] = V;
 	}
+}
+
+void out_loads(out_state *o, out_sample *s, int in_passage)
+{
+	double vals[OUT_MAXLOADS];
+	out_load_values(o, s, vals);
+	out_loads_take(o, s, vals, in_passage);
 }
 
 void out_section_peak(out_state *o, const loads_forces *F, const double *dq, int c, double t)

@@ -40,6 +40,7 @@ typedef struct {
 	int naxles;                   /* every axle, on the span or not ... */
 	const double *axle_force;     /* ... and its contact force, N */
 	const double *axle_static;    /* N, their static loads (for the moment's DAF) */
+	const double *load_vals;      /* the load effects known already (out_load_values), or NULL */
 } out_sample;
 
 typedef struct {
@@ -83,6 +84,18 @@ int out_open(out_state *o, vbix_case_result *res, vbix_history *hist, const vbix
  * s->val[VBIX_SHEAR] and updates the cracks' moments, the static moment of
  * the passage and the envelope. Cost O(nforce x modes) per section. */
 void out_loads(out_state *o, out_sample *s, int in_passage);
+
+/* The load effects of s as out_loads computes them, without taking them:
+ * vals[2 c] the moment (N m) and vals[2 c + 1] the shear (N) at section c
+ * (0: sim.x_obs, then the cracks), then at each envelope point when there
+ * is an envelope; out_load_count(o) values (at most OUT_MAXLOADS). */
+#define OUT_MAXLOADS (2 * (1 + VBIX_MAX_CRACKS + VBIX_MAX_ENVELOPE))
+int out_load_count(const out_state *o);
+void out_load_values(const out_state *o, const out_sample *s, double *vals);
+
+/* Takes the load effects vals (out_load_values' layout) of s: out_loads
+ * after its computation. */
+void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_passage);
 
 /* The load effects at section c (0: sim.x_obs, then the cracks) of the
  * loads F with dq (loads_correction) at time t (s) between samples: the
@@ -144,8 +157,12 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
  * solver's sample is mostly registers. */
 static inline int out_record(out_state *o, out_sample *s, long k, int in_passage, vbix_error *err)
 {
-	if (o->with_loads)
-		out_loads(o, s, in_passage);
+	if (o->with_loads) {
+		if (s->load_vals)
+			out_loads_take(o, s, s->load_vals, in_passage);
+		else
+			out_loads(o, s, in_passage);
+	}
 	/* No test on the fast path: a value that is not finite (NaN, +-inf)
 	 * always takes the "new extreme" branch of its reduction below (NaN
 	 * fails every comparison, +inf is above any maximum and DBL_MAX), where

@@ -104,65 +104,68 @@ static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
 	S->have_prev = 1;
 }
 
-/* Hands the state after a step to the outputs; amin[] tracks each axle's
- * smallest contact force on the span. */
-int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err)
+void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, double *amin)
 {
 	const vehicle_desc *veh = &S->m->veh;
-	out_sample smp; /* every field set below: no zero-fill of the whole struct on each step */
-	smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
-	smp.val[VBIX_BRIDGE_DISP] = S->obs[0], smp.val[VBIX_BRIDGE_VEL] = S->obs[1],
-	smp.val[VBIX_BRIDGE_ACC] = S->obs[2];
+	/* every field set below: no zero-fill of the whole struct on each step */
+	smp->t = t, smp->x = S->x_ref, smp->v = S->v_ref;
+	smp->val[VBIX_BRIDGE_DISP] = S->obs[0], smp->val[VBIX_BRIDGE_VEL] = S->obs[1],
+	smp->val[VBIX_BRIDGE_ACC] = S->obs[2];
 	const int bd = veh->body_dof, wd = veh->wheel_dof;
-	smp.val[VBIX_BODY_DISP] = bd >= 0 ? S->s[bd] : 0.0, smp.val[VBIX_BODY_VEL] = bd >= 0 ? S->sd[bd] : 0.0,
-	smp.val[VBIX_BODY_ACC] = bd >= 0 ? S->sa[bd] : 0.0;
-	smp.val[VBIX_WHEEL_DISP] = wd >= 0 ? S->s[wd] : 0.0, smp.val[VBIX_WHEEL_VEL] = wd >= 0 ? S->sd[wd] : 0.0,
-	smp.val[VBIX_WHEEL_ACC] = wd >= 0 ? S->sa[wd] : 0.0;
-	smp.val[VBIX_MOMENT] = smp.val[VBIX_SHEAR] = 0.0; /* filled by the load effects */
+	smp->val[VBIX_BODY_DISP] = bd >= 0 ? S->s[bd] : 0.0, smp->val[VBIX_BODY_VEL] = bd >= 0 ? S->sd[bd] : 0.0,
+	smp->val[VBIX_BODY_ACC] = bd >= 0 ? S->sa[bd] : 0.0;
+	smp->val[VBIX_WHEEL_DISP] = wd >= 0 ? S->s[wd] : 0.0, smp->val[VBIX_WHEEL_VEL] = wd >= 0 ? S->sd[wd] : 0.0,
+	smp->val[VBIX_WHEEL_ACC] = wd >= 0 ? S->sa[wd] : 0.0;
+	smp->val[VBIX_MOMENT] = smp->val[VBIX_SHEAR] = 0.0; /* filled by the load effects */
 	/* the loads on the beam: axles on the span, then the TMDs */
-	double fx[MAXL], ff[MAXL], fs[MAXL], fa[VEHICLE_MAX_AXLES];
-	const double *fg[MAXL];
 	int nf = 0, on = 0;
 	double total = 0.0;
 	for (int e = 0; e < S->nax; e++) {
 		const link *l = &S->lk[e];
-		const double f = fa[e] = axle_force(S, e);
+		const double f = b->fa[e] = axle_force(S, e);
 		total += f;
 		if (!l->on_beam)
 			continue;
 		on = 1;
 		if (f < amin[e] || !isfinite(f))
 			amin[e] = f;
-		fx[nf] = l->x, ff[nf] = f, fs[nf] = l->load, fg[nf++] = l->g;
+		b->fx[nf] = l->x, b->ff[nf] = f, b->fs[nf] = l->load, b->fg[nf++] = l->g;
 	}
-	smp.fc = total;
+	smp->fc = total;
 	/* one axle: out_record keeps the minimum; several: the per-axle minima */
-	smp.on_beam = S->nax == 1 && on;
-	smp.fc_defined = S->lk[0].dof >= 0;
-	smp.naxle_force = nf;
-	smp.naxles = S->nax;
-	smp.axle_force = fa;
-	double stroke[VBIX_MAX_TMDS];
+	smp->on_beam = S->nax == 1 && on;
+	smp->fc_defined = S->lk[0].dof >= 0;
+	smp->naxle_force = nf;
+	smp->naxles = S->nax;
+	smp->axle_force = b->fa;
 	for (int i = 0; i < S->ntmd; i++) {
 		const link *l = &S->lk[S->nax + i];
-		stroke[i] = S->s[S->nv + i] - S->wt[i];
+		b->stroke[i] = S->s[S->nv + i] - S->wt[i];
 		double wdot = dot(S->n, l->g, S->qd);
-		fx[nf] = S->m->tmd[i].x;
-		ff[nf] = l->k * stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
-		fg[nf++] = l->g;
+		b->fx[nf] = S->m->tmd[i].x;
+		b->ff[nf] = l->k * b->stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
+		b->fg[nf++] = l->g;
 	}
-	const double *ftmd = ff + nf - S->ntmd;
+	smp->ntmd = S->ntmd;
+	smp->tmd_disp = S->s + S->nv;
+	smp->stroke = b->stroke;
+	smp->nmodes = S->n;
+	smp->phi_obs = S->phi_obs;
+	smp->q = S->q;
+	smp->nforce = nf;
+	smp->force_x = b->fx, smp->force = b->ff, smp->force_g = b->fg, smp->axle_static = b->fs;
+	smp->load_vals = NULL;
+}
+
+int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err)
+{
+	out_sample smp;
+	solver_sample_buf b;
+	solver_sample(S, t, &smp, &b, amin);
+	const double *ftmd = b.ff + smp.nforce - S->ntmd;
 	if (in_passage && S->have_prev && o->with_loads)
-		cross_sections(S, o, t, fa, ftmd);
-	keep_sample(S, t, fa, ftmd);
-	smp.ntmd = S->ntmd;
-	smp.tmd_disp = S->s + S->nv;
-	smp.stroke = stroke;
-	smp.nmodes = S->n;
-	smp.phi_obs = S->phi_obs;
-	smp.q = S->q;
-	smp.nforce = nf;
-	smp.force_x = fx, smp.force = ff, smp.force_g = fg, smp.axle_static = fs;
+		cross_sections(S, o, t, b.fa, ftmd);
+	keep_sample(S, t, b.fa, ftmd);
 	return out_record(o, &smp, k, in_passage, err);
 }
 

@@ -106,6 +106,17 @@ int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS]);
  * where they touch the beam (zero on the rigid road), the road under them. */
 void solver_place_axles(sys *S, double t);
 
+/* Where solver_sample puts what the sample points to. */
+typedef struct {
+	double fx[MAXL], ff[MAXL], fs[MAXL], fa[VEHICLE_MAX_AXLES], stroke[VBIX_MAX_TMDS];
+	const double *fg[MAXL];
+} solver_sample_buf;
+
+/* The sample of the current state at t (s) into smp (pointing into b):
+ * the bridge at x_obs, the vehicle, the contact forces, the loads on the
+ * beam, the strokes; amin[] takes the axles' contact forces on the span. */
+void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, double *amin);
+
 /* Hands the state after step k at t (s) to the outputs o (in_passage as
  * out_record); amin[] tracks each axle's smallest contact force (N). */
 int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err);
