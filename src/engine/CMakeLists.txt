@@ -15,6 +15,7 @@ add_library(vbix_engine STATIC
   solver.c
   solver_start.c
   solver_record.c
+  solver_free.c
   dense.c
   propagator.c
   loads.c

@@ -24,6 +24,7 @@ struct vbix_model {
 	road_surface *road; /* NULL = smooth; built by model_road_build (model_road.c) */
 	double runup;       /* m driven at v0 on the road before x0 (0 = none; p.road_runup resolved) */
 	double road_rms;    /* m, RMS elevation of the road built (0 when smooth) */
+	int free_stepwise;  /* 1: the free phase step by step even where the map applies (solver_free.h; tests) */
 	char warning[256];
 };
 

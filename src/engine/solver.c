@@ -2,6 +2,7 @@
 
 #include "dense.h"
 #include "propagator.h"
+#include "solver_free.h"
 #include "solver_out.h"
 #include "solver_sys.h"
 
@@ -553,7 +554,7 @@ SOLVER_HOT static int step_newmark(sys *S, double t)
 	}
 }
 
-static int step(sys *S, double t)
+int solver_step(sys *S, double t)
 {
 	return S->exact ? step_exact(S, t) : step_newmark(S, t);
 }
@@ -574,6 +575,37 @@ static void modal_force(sys *S)
 			f += mij * S->sa[j] + S->Ct[i][j] * S->sd[j] + S->Kt[i][j] * S->s[j];
 		}
 		S->fl[i] = f;
+	}
+}
+
+/* The links' forces on the lumped DOFs, f = k (w + r) + c (w' + r') with
+ * w the beam under the link (0 on the road), into f (N), and the lumped
+ * DOFs' accelerations from them, sa = M^-1 (f - Ct s' - Kt s). */
+static void lumped_forces(sys *S, double *f)
+{
+	for (int i = 0; i < S->ns; i++)
+		f[i] = 0.0;
+	for (int e = 0; e < S->nl; e++) {
+		const link *l = &S->lk[e];
+		if (l->dof < 0)
+			continue;
+		double u = l->r, ud = l->rd;
+		if (l->on_beam)
+			u += dot(S->n, l->g, S->q), ud += dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+		f[l->dof] += l->k * u + l->c * ud;
+	}
+	double r[MAXS];
+	for (int i = 0; i < S->ns; i++) {
+		double a = f[i];
+		for (int j = 0; j < S->ns; j++)
+			a -= S->Ct[i][j] * S->sd[j] + S->Kt[i][j] * S->s[j];
+		r[i] = a;
+	}
+	for (int i = 0; i < S->ns; i++) {
+		double a = 0.0;
+		for (int j = 0; j < S->ns; j++)
+			a += S->Minv[i][j] * r[j];
+		S->sa[i] = a;
 	}
 }
 
@@ -598,30 +630,32 @@ static int leave_span(sys *S)
 	}
 	if (!left)
 		return 0;
-	double f[MAXS] = {0};
-	for (int e = 0; e < S->nl; e++) {
-		const link *l = &S->lk[e];
-		if (l->dof < 0)
-			continue;
-		double u = l->r, ud = l->rd;
-		if (l->on_beam)
-			u += dot(S->n, l->g, S->q), ud += dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
-		f[l->dof] += l->k * u + l->c * ud;
-	}
-	for (int i = 0; i < S->ns; i++) {
-		double r = f[i];
-		for (int j = 0; j < S->ns; j++)
-			r -= S->Ct[i][j] * S->sd[j] + S->Kt[i][j] * S->s[j];
-		f[i] = r;
-	}
-	for (int i = 0; i < S->ns; i++) {
-		double a = 0.0;
-		for (int j = 0; j < S->ns; j++)
-			a += S->Minv[i][j] * f[j];
-		S->sa[i] = a;
-	}
+	double f[MAXS];
+	lumped_forces(S, f);
 	modal_force(S);
 	return 1;
+}
+
+void solver_set_state(sys *S)
+{
+	lumped_forces(S, S->fl);
+	for (int j = 0; j < S->np; j++)
+		S->F[j] = 0.0;
+	for (int e = 0; e < S->nl; e++) {
+		const link *l = &S->lk[e];
+		if (!l->on_beam)
+			continue;
+		double f = l->load;
+		if (l->dof >= 0) {
+			const double w = dot(S->n, l->g, S->q), wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+			f += l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
+		}
+		for (int j = 0; j < S->n; j++)
+			S->F[j] += f * l->g[j];
+	}
+	for (int j = 0; j < S->n; j++)
+		S->qa[j] = (S->F[j] - S->Cq[j] * S->qd[j] - S->Kq[j] * S->q[j]) * S->iMq[j];
+	observe(S, S->np);
 }
 
 /* Carries the state over to the step matrices of a new step dt (s). */
@@ -684,7 +718,11 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 				rc = restep(S, m, with_tmd, m->dt_free, err);
 			if (rc)
 				break;
-			if (step(S, t))
+			if (k == n_pass + 1 && !m->free_stepwise && solver_free_applies(S, n_total - n_pass)) {
+				rc = solver_free_run(S, o, k, n_total, m->kin.t_end, m->dt_free, err);
+				break;
+			}
+			if (solver_step(S, t))
 				rc = vbix_fail(err, VBIX_ENUMERIC, "solver: singular system at t = %g s (step %ld)",
 					       t, k);
 			else

@@ -106,6 +106,13 @@ int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS]);
  * where they touch the beam (zero on the rigid road), the road under them. */
 void solver_place_axles(sys *S, double t);
 
+/* One step of S to t (s), exact or Newmark as S was set up; 0 on success. */
+int solver_step(sys *S, double t);
+
+/* Completes the state from q, q', s, s' (the links' forces F and fl, the
+ * accelerations qa and sa, the bridge at x_obs): what a step leaves. */
+void solver_set_state(sys *S);
+
 /* Where solver_sample puts what the sample points to. */
 typedef struct {
 	double fx[MAXL], ff[MAXL], fs[MAXL], fa[VEHICLE_MAX_AXLES], stroke[VBIX_MAX_TMDS];

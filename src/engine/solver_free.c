@@ -1,0 +1,226 @@
+/* The free phase as one affine map (docs/physics.md §7.6). Once every axle
+ * is on the smooth road, the bridge, its TMDs and the vehicle are linear
+ * and time-invariant: the exact step is a fixed map of the state
+ * z = (q, q', s, s'), z1 = P z0 + p, and every output of a sample is
+ * affine in the state, y = C z + c. Both are read off the solver's own
+ * step and sample by stepping unit states, so the physics is written once;
+ * a step then costs two small matrix-vector products. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "solver_free.h"
+
+/* The map: rows nz + ny of the state's length nzp (padded with zeros to a
+ * multiple of 4), out = A z + b: the next state z1 = P z + p, then the
+ * outputs there, y = C z1 + c = (C P) z + (C p + c) (outputs' order: the
+ * peaks' values, fc, the axles' forces, the strokes, the load effects). */
+typedef struct {
+	int nz, nzp, ny, rows; /* rows: nz + ny padded with zero rows to a multiple of 4 */
+	int nax, ntmd, nloads;
+	double *A, *b;
+} free_map;
+
+static void get_z(const sys *S, double *z)
+{
+	memcpy(z, S->q, sizeof(double) * S->n);
+	memcpy(z + S->n, S->qd, sizeof(double) * S->n);
+	memcpy(z + 2 * S->n, S->s, sizeof(double) * S->ns);
+	memcpy(z + 2 * S->n + S->ns, S->sd, sizeof(double) * S->ns);
+}
+
+static void put_z(sys *S, const double *z)
+{
+	memcpy(S->q, z, sizeof(double) * S->n);
+	memcpy(S->qd, z + S->n, sizeof(double) * S->n);
+	memcpy(S->s, z + 2 * S->n, sizeof(double) * S->ns);
+	memcpy(S->sd, z + 2 * S->n + S->ns, sizeof(double) * S->ns);
+	solver_set_state(S);
+}
+
+/* The outputs y of S's state at t (s), in free_map's order. */
+static void outputs(sys *S, const out_state *o, const free_map *fm, double t, double *y)
+{
+	out_sample smp;
+	solver_sample_buf b;
+	double amin[VEHICLE_MAX_AXLES];
+	for (int a = 0; a < VEHICLE_MAX_AXLES; a++)
+		amin[a] = INFINITY;
+	solver_sample(S, t, &smp, &b, amin);
+	double *lv = y + VBIX_NPEAK + 1 + fm->nax + fm->ntmd;
+	if (o->with_loads)
+		out_load_values(o, &smp, lv);
+	memcpy(y, smp.val, sizeof smp.val);
+	if (o->with_loads)
+		y[VBIX_MOMENT] = lv[0], y[VBIX_SHEAR] = lv[1];
+	y[VBIX_NPEAK] = smp.fc;
+	memcpy(y + VBIX_NPEAK + 1, b.fa, sizeof(double) * fm->nax);
+	memcpy(y + VBIX_NPEAK + 1 + fm->nax, b.stroke, sizeof(double) * fm->ntmd);
+}
+
+/* Reads the map off S's step to t1 (s) and its sample, on a copy of S
+ * (each probe sets the whole state, so one copy serves them all). */
+static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
+{
+	const int nz = fm->nz = 2 * (S->n + S->ns), nzp = fm->nzp = (nz + 3) & ~3;
+	fm->nax = S->nax, fm->ntmd = S->ntmd;
+	fm->nloads = o->with_loads ? out_load_count(o) : 0;
+	const int ny = fm->ny = VBIX_NPEAK + 1 + fm->nax + fm->ntmd + fm->nloads;
+	fm->rows = (nz + ny + 3) & ~3;
+	fm->A = calloc((size_t)nzp * (size_t)fm->rows, sizeof(double));
+	fm->b = calloc((size_t)fm->rows, sizeof(double));
+	double *P = fm->A, *p = fm->b, *C = malloc(sizeof(double) * (size_t)ny * (size_t)nz),
+	       *c = malloc(sizeof(double) * (size_t)ny);
+	sys *w = malloc(sizeof *w);
+	double *z = calloc((size_t)nzp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
+	int rc = !fm->A || !fm->b || !C || !c || !w || !z || !y ? VBIX_ENOMEM : VBIX_OK;
+	if (!rc)
+		memcpy(w, S, sizeof *S);
+	/* column i of P and C from the unit state e_i less the constant parts
+	 * p and c, from the zero state (i = -1) */
+	for (int i = -1; i < nz && !rc; i++) {
+		memset(z, 0, sizeof(double) * (size_t)nzp);
+		if (i >= 0)
+			z[i] = 1.0;
+		put_z(w, z);
+		outputs(w, o, fm, t1, y);
+		for (int r = 0; r < ny; r++) {
+			if (i < 0)
+				c[r] = y[r];
+			else
+				C[r * nz + i] = y[r] - c[r];
+		}
+		if ((rc = solver_step(w, t1)) != 0)
+			break;
+		get_z(w, z);
+		for (int r = 0; r < nz; r++) {
+			if (i < 0)
+				p[r] = z[r];
+			else
+				P[r * nzp + i] = z[r] - p[r];
+		}
+	}
+	/* the outputs' rows: C P and C p + c */
+	for (int r = 0; r < ny && !rc; r++) {
+		double *row = fm->A + (size_t)(nz + r) * (size_t)nzp;
+		double sb = c[r];
+		for (int k = 0; k < nz; k++) {
+			const double crk = C[r * nz + k];
+			sb += crk * p[k];
+			for (int i = 0; i < nz; i++)
+				row[i] += crk * P[k * nzp + i];
+		}
+		fm->b[nz + r] = sb;
+	}
+	free(w), free(z), free(y), free(C), free(c);
+	return rc;
+}
+
+static void map_free(free_map *fm)
+{
+	free(fm->A), free(fm->b);
+}
+
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
+
+/* out = A x + b over rows (a multiple of 4) rows of nv groups of 4 (x
+ * padded with zeros): four rows at a time, x held in registers for the
+ * usual sizes (nv fixed at compile time). */
+static inline __attribute__((always_inline)) void affine_n(int rows, const double *A, const double *b, const double *x,
+							  double *out, const int nv)
+{
+	v4 xv[(2 * (VBIX_MAX_MODES + MAXS) + 3) / 4];
+	for (int j = 0; j < nv; j++)
+		memcpy(&xv[j], x + 4 * j, sizeof xv[j]);
+	for (int r = 0; r < rows; r += 4) {
+		const double *a = A + (size_t)r * 4 * (size_t)nv;
+		v4 s[4] = {{0.0}};
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < nv; j++) {
+				v4 aij;
+				memcpy(&aij, a + (size_t)(i * nv + j) * 4, sizeof aij);
+				s[i] += aij * xv[j];
+			}
+		/* the four rows' sums side by side */
+		const v4 h01 = __builtin_shuffle(s[0], s[1], (v4i){0, 4, 2, 6}) +
+			       __builtin_shuffle(s[0], s[1], (v4i){1, 5, 3, 7});
+		const v4 h23 = __builtin_shuffle(s[2], s[3], (v4i){0, 4, 2, 6}) +
+			       __builtin_shuffle(s[2], s[3], (v4i){1, 5, 3, 7});
+		v4 br;
+		memcpy(&br, b + r, sizeof br);
+		const v4 o = __builtin_shuffle(h01, h23, (v4i){0, 1, 4, 5}) +
+			     __builtin_shuffle(h01, h23, (v4i){2, 3, 6, 7}) + br;
+		memcpy(out + r, &o, sizeof o);
+	}
+}
+
+SOLVER_HOT static void affine(int rows, int nzp, const double *A, const double *b, const double *x, double *out)
+{
+	switch (nzp / 4) {
+	case 6:
+		affine_n(rows, A, b, x, out, 6);
+		break;
+	case 7:
+		affine_n(rows, A, b, x, out, 7);
+		break;
+	case 8:
+		affine_n(rows, A, b, x, out, 8);
+		break;
+	default:
+		affine_n(rows, A, b, x, out, nzp / 4);
+		break;
+	}
+}
+
+int solver_free_applies(const sys *S, long n_free)
+{
+	if (!S->exact || S->m->road)
+		return 0;
+	for (int e = 0; e < S->nax; e++)
+		if (S->lk[e].on_beam)
+			return 0;
+	/* building the map costs about two steps per state variable */
+	return n_free > 4 * (2 * (S->n + S->ns) + 1);
+}
+
+int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, double dt, vbix_error *err)
+{
+	free_map fm = {0};
+	int rc = map_make(S, o, &fm, t0 + dt);
+	const int nz = fm.nz;
+	double *z = calloc((size_t)fm.nzp, sizeof(double)), *out = calloc((size_t)fm.rows + 1, sizeof(double));
+	if (rc || !z || !out) {
+		free(z), free(out), map_free(&fm);
+		return rc == VBIX_ENOMEM || !rc ? vbix_fail(err, VBIX_ENOMEM, "out of memory")
+						: vbix_fail(err, VBIX_ENUMERIC, "solver: singular system in the free phase");
+	}
+	get_z(S, z);
+	const double *y = out + nz, *fa = y + VBIX_NPEAK + 1, *stroke = fa + fm.nax;
+	out_sample smp = {0};
+	smp.fc_defined = S->lk[0].dof >= 0;
+	smp.naxles = S->nax;
+	smp.axle_force = fa;
+	smp.ntmd = S->ntmd;
+	smp.stroke = stroke;
+	smp.tmd_disp = z + 2 * S->n + S->nv;
+	smp.nmodes = S->n;
+	smp.phi_obs = S->phi_obs;
+	smp.q = z;
+	smp.load_vals = stroke + fm.ntmd;
+	for (long k = k_first; k <= k_last && !rc; k++) {
+		const double t = t0 + (double)(k - k_first + 1) * dt;
+		affine(fm.rows, fm.nzp, fm.A, fm.b, z, out);
+		memcpy(z, out, sizeof(double) * (size_t)nz);
+		solver_place_axles(S, t);
+		smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
+		memcpy(smp.val, y, sizeof smp.val);
+		smp.fc = y[VBIX_NPEAK];
+		rc = out_record(o, &smp, k, 0, err);
+	}
+	if (!rc)
+		put_z(S, z);
+	free(z), free(out);
+	map_free(&fm);
+	return rc;
+}
