@@ -113,6 +113,18 @@ static void push_damage(lua_State *L, const vbix_driveby_damage *d)
 	lua_setfield(L, -2, "seeds");
 }
 
+/* {{f = Hz, [amp_key] = height}, ...} of the np peaks pk. */
+static void push_peaks(lua_State *L, const vbix_peak_found *pk, int np, const char *amp_key)
+{
+	lua_createtable(L, np, 0);
+	for (int i = 0; i < np; i++) {
+		lua_createtable(L, 0, 2);
+		set_number(L, "f", pk[i].f);
+		set_number(L, amp_key, pk[i].amp);
+		lua_rawseti(L, -2, i + 1);
+	}
+}
+
 static void push_driveby(lua_State *L, const vbix_driveby *d, double fmax, int signals)
 {
 	const vbix_spectrum *s0 = &d->spec[0];
@@ -172,13 +184,7 @@ static void push_driveby(lua_State *L, const vbix_driveby *d, double fmax, int s
 	for (int s = 0; s < VBIX_DB_NSIGNAL; s++) {
 		vbix_peak_found pk[8];
 		int np = vbix_spectrum_peaks(&d->spec[s], 0, fmax, pk, 8);
-		lua_createtable(L, np, 0);
-		for (int i = 0; i < np; i++) {
-			lua_createtable(L, 0, 2);
-			set_number(L, "f", pk[i].f);
-			set_number(L, "amp", pk[i].amp);
-			lua_rawseti(L, -2, i + 1);
-		}
+		push_peaks(L, pk, np, "amp");
 		lua_setfield(L, -2, vbix_driveby_signal_names[s]);
 	}
 	lua_setfield(L, -2, "peaks");
@@ -207,10 +213,10 @@ static double passage_steps(const vbix_model *m)
 	return dt > 0 && isfinite(t) ? t / dt + 1.0 : 1.0;
 }
 
-/* m:driveby{window, pad, signal, band = {lo, hi}, tmd, seeds, jobs, fmax, signals} */
-int vbl_driveby(lua_State *L)
+/* The model at 1 of m:driveby / m:frf, with the options at 2 (an empty
+ * table when none are given); stops there in describe mode. */
+static vbl_model *check_args(lua_State *L)
 {
-	const char *fn = "driveby";
 	vbl_model *lm = vbl_check_model(L, 1);
 	vbl_check_opts(L, 2);
 	vbl_guard(L, vbl_ctx_of(L));
@@ -218,6 +224,14 @@ int vbl_driveby(lua_State *L)
 		lua_settop(L, 1);
 		lua_newtable(L);
 	}
+	return lm;
+}
+
+/* m:driveby{window, pad, signal, band = {lo, hi}, tmd, seeds, jobs, fmax, signals} */
+int vbl_driveby(lua_State *L)
+{
+	const char *fn = "driveby";
+	vbl_model *lm = check_args(L);
 	vbix_driveby_opts o;
 	vbix_driveby_opts_default(&o);
 	o.spectrum.window = opt_choice(L, 2, "window", vbix_window_names, o.spectrum.window, fn);
@@ -267,13 +281,7 @@ int vbl_driveby(lua_State *L)
 int vbl_frf(lua_State *L)
 {
 	const char *fn = "frf";
-	vbl_model *lm = vbl_check_model(L, 1);
-	vbl_check_opts(L, 2);
-	vbl_guard(L, vbl_ctx_of(L));
-	if (lua_isnoneornil(L, 2)) {
-		lua_settop(L, 1);
-		lua_newtable(L);
-	}
+	vbl_model *lm = check_args(L);
 	const vbix_model *m = lm->m;
 	const vbix_params *p = vbix_model_params(m);
 	double from = opt_number(L, 2, "from", 0, fn);
@@ -308,13 +316,7 @@ int vbl_frf(lua_State *L)
 			}
 			lua_setfield(L, -2, names[k]);
 		}
-		lua_createtable(L, s->npeaks[c], 0);
-		for (int i = 0; i < s->npeaks[c]; i++) {
-			lua_createtable(L, 0, 2);
-			set_number(L, "f", s->peaks[c][i].f);
-			set_number(L, "receptance", s->peaks[c][i].amp);
-			lua_rawseti(L, -2, i + 1);
-		}
+		push_peaks(L, s->peaks[c], s->npeaks[c], "receptance");
 		lua_setfield(L, -2, "peaks");
 		lua_setfield(L, -2, vbix_frf_case_names[c]);
 	}
