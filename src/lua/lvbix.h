@@ -109,6 +109,9 @@ void vbl_engine_error(lua_State *L, const char *fname, const vbix_error *err);
  * ARRAY fields with the count their record gives). */
 void vbl_push_schema(lua_State *L, const vbix_schema *s, const void *rec, int ntmd);
 void vbl_push_peaks(lua_State *L, const vbix_peaks *p);
+/* Sets n, mean, sd, p95, min and max of st in the table on top (the
+ * non-finite ones absent). */
+void vbl_set_stat(lua_State *L, const vbix_stat *st);
 void vbl_push_case(lua_State *L, const vbix_case_result *c);
 /* Sets cases = {no_tmd, tmd} and control_pct in the table on top. */
 void vbl_set_cases(lua_State *L, const vbix_run_result *r);

@@ -73,13 +73,7 @@ static void push_array(lua_State *L, const double *x, size_t n)
 static void push_stat(lua_State *L, const vbix_stat *s)
 {
 	lua_createtable(L, 0, 6);
-	lua_pushinteger(L, (lua_Integer)s->n);
-	lua_setfield(L, -2, "n");
-	set_number(L, "mean", s->mean);
-	set_number(L, "sd", s->sd);
-	set_number(L, "p95", s->p95);
-	set_number(L, "min", s->min);
-	set_number(L, "max", s->max);
+	vbl_set_stat(L, s);
 }
 
 static void push_damage(lua_State *L, const vbix_driveby_damage *d)

@@ -33,6 +33,17 @@ void vbl_push_peaks(lua_State *L, const vbix_peaks *p)
 	}
 }
 
+/* n, mean, sd, p95, min and max of st into the table on top. */
+void vbl_set_stat(lua_State *L, const vbix_stat *st)
+{
+	lua_pushinteger(L, (lua_Integer)st->n);
+	lua_setfield(L, -2, "n");
+	const char *const keys[] = {"mean", "sd", "p95", "min", "max"};
+	const double v[] = {st->mean, st->sd, st->p95, st->min, st->max};
+	for (int i = 0; i < 5; i++)
+		set_num(L, keys[i], v[i]);
+}
+
 /* Sets field f of record rec into the table on top. */
 static void set_field(lua_State *L, const vbix_field *f, const void *rec, int ntmd)
 {

@@ -161,14 +161,6 @@ static void subtable(lua_State *L, int t, const char *k, lua_Integer i)
 		lua_seti(L, t < 0 ? t - 2 : t, i);
 }
 
-static void set_num(lua_State *L, const char *k, double v)
-{
-	if (v == v) { /* NaN is absent */
-		lua_pushnumber(L, v);
-		lua_setfield(L, -2, k);
-	}
-}
-
 /* Stores the statistics of quantity q in the group table on top of the
  * stack: g[no_tmd|tmd|control_pct][field][peak] (a REAL field directly, a
  * PER_TMD or ARRAY field by TMD or axle number). */
@@ -190,13 +182,7 @@ static void set_stat(lua_State *L, int q, const vbix_stat *st)
 		subtable(L, -1, NULL, info.index + 1);
 		lua_remove(L, -2);
 	}
-	lua_pushinteger(L, (lua_Integer)st->n);
-	lua_setfield(L, -2, "n");
-	set_num(L, "mean", st->mean);
-	set_num(L, "sd", st->sd);
-	set_num(L, "p95", st->p95);
-	set_num(L, "min", st->min);
-	set_num(L, "max", st->max);
+	vbl_set_stat(L, st);
 	lua_pushstring(L, info.unit ? info.unit : "");
 	lua_setfield(L, -2, "unit");
 	lua_pop(L, 2);
