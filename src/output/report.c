@@ -13,6 +13,16 @@ void report_number(FILE *f, double v)
 		fputs("null", f);
 }
 
+void report_numbers(FILE *f, const double *v, size_t n)
+{
+	fputc('[', f);
+	for (size_t i = 0; i < n; i++) {
+		fputs(i ? ", " : "", f);
+		report_number(f, v[i]);
+	}
+	fputc(']', f);
+}
+
 void report_number_full(FILE *f, double v)
 {
 	if (isfinite(v))

@@ -40,6 +40,8 @@ void report_string(FILE *f, const char *s);
 void report_axis_value(FILE *f, const vbix_sweep_axis *a, double v);
 /* Prints a double as JSON (null for non-finite values), %.10g. */
 void report_number(FILE *f, double v);
+/* Prints [v0, v1, ...] of the n values v, each as report_number. */
+void report_numbers(FILE *f, const double *v, size_t n);
 
 /* For files read back (sweep shards, sweep_jsonl.h): every double so that
  * strtod gives it back bit for bit and report_number / the CSV writer print

@@ -28,16 +28,6 @@ static void units_json(FILE *f, const vbix_schema *s, const vbix_design_opts *o)
 	fputc('}', f);
 }
 
-static void numbers_json(FILE *f, const double *v, int n)
-{
-	fputc('[', f);
-	for (int i = 0; i < n; i++) {
-		fputs(i ? ", " : "", f);
-		report_number(f, v[i]);
-	}
-	fputc(']', f);
-}
-
 static void axis_json(FILE *f, const char *name, const vbix_design_axis *a, int comma)
 {
 	fprintf(f, "%s\"%s\": {\"lo\": ", comma ? ", " : "", name);
@@ -65,9 +55,9 @@ int report_design_json(FILE *f, const vbix_params *base, const vbix_design_opts 
 	report_number(f, o->delta_max);
 	fprintf(f, ", \"depths\": %d, \"speeds\": ", o->ndepth);
 	if (o->nspeed)
-		numbers_json(f, o->speed, o->nspeed);
+		report_numbers(f, o->speed, (size_t)o->nspeed);
 	else
-		numbers_json(f, &base->v0, 1);
+		report_numbers(f, &base->v0, 1);
 	fprintf(f, ", \"seeds\": %d, \"first_seed\": %d},\n \"grid\": {", o->nseed > 1 ? o->nseed : 1,
 		base->road_seed);
 	axis_json(f, "nu", &o->nu, 0);
@@ -76,7 +66,7 @@ int report_design_json(FILE *f, const vbix_params *base, const vbix_design_opts 
 		axis_json(f, "beta", &o->beta, 1);
 	fputs(", \"tol\": ", f);
 	const double tol[3] = {o->tol_nu, o->tol_zeta, o->tol_beta};
-	numbers_json(f, tol, r->searched_beta ? 3 : 2);
+	report_numbers(f, tol, r->searched_beta ? 3 : 2);
 	fprintf(f, ", \"max_iter\": %d},\n", o->max_iter);
 	static const char *const names[3] = {"nominal", "grid_best", "robust"};
 	const vbix_design_point *pts[3] = {&r->nominal, &r->grid_best, &r->robust};

@@ -25,6 +25,19 @@ static void stat_json(FILE *f, const vbix_stat *s)
 	fputc('}', f);
 }
 
+/* [{"f": Hz, "<amp_key>": height}, ...] of the np peaks pk. */
+static void peaks_json(FILE *f, const vbix_peak_found *pk, int np, const char *amp_key)
+{
+	fputc('[', f);
+	for (int i = 0; i < np; i++) {
+		fputs(i ? ", {" : "{", f);
+		key_num(f, "f", pk[i].f, "");
+		key_num(f, amp_key, pk[i].amp, ", ");
+		fputc('}', f);
+	}
+	fputc(']', f);
+}
+
 /* The last bin at or below fmax. */
 static size_t bins_to(const vbix_spectrum *s, double fmax)
 {
@@ -99,34 +112,20 @@ int report_driveby_json(FILE *f, const vbix_driveby *d, const vbix_driveby_damag
 	for (int s = 0; s < VBIX_DB_NSIGNAL; s++) {
 		vbix_peak_found pk[8];
 		int np = vbix_spectrum_peaks(&d->spec[s], 0, fmax, pk, 8);
-		fprintf(f, "%s\"%s\": [", s ? ",\n   " : "", vbix_driveby_signal_names[s]);
-		for (int i = 0; i < np; i++) {
-			fputs(i ? ", {" : "{", f);
-			key_num(f, "f", pk[i].f, "");
-			key_num(f, "amp", pk[i].amp, ", ");
-			fputc('}', f);
-		}
-		fputc(']', f);
+		fprintf(f, "%s\"%s\": ", s ? ",\n   " : "", vbix_driveby_signal_names[s]);
+		peaks_json(f, pk, np, "amp");
 	}
 	fputs("},\n \"damage\": ", f);
 	if (dmg)
 		damage_json(f, dmg);
 	else
 		fputs("null", f);
-	fputs(",\n \"spectra\": {\"f\": [", f);
+	fputs(",\n \"spectra\": {\"f\": ", f);
 	size_t nb = bins_to(s0, fmax);
-	for (size_t k = 0; k < nb; k++) {
-		fputs(k ? ", " : "", f);
-		report_number(f, s0->f[k]);
-	}
-	fputc(']', f);
+	report_numbers(f, s0->f, nb);
 	for (int s = 0; s < VBIX_DB_NSIGNAL; s++) {
-		fprintf(f, ",\n   \"%s\": [", vbix_driveby_signal_names[s]);
-		for (size_t k = 0; k < nb; k++) {
-			fputs(k ? ", " : "", f);
-			report_number(f, d->spec[s].amp[k]);
-		}
-		fputc(']', f);
+		fprintf(f, ",\n   \"%s\": ", vbix_driveby_signal_names[s]);
+		report_numbers(f, d->spec[s].amp, nb);
 	}
 	fputs("}}\n", f);
 	return ferror(f) ? -1 : 0;
@@ -181,14 +180,9 @@ int report_frf_json(FILE *f, const vbix_frf_set *s)
 		fprintf(f, "%s\"%s\": {", first ? "" : ",\n   ", vbix_frf_case_names[c]);
 		first = 0;
 		key_num(f, "static", s->static_h[c], "");
-		fputs(", \"peaks\": [", f);
-		for (int i = 0; i < s->npeaks[c]; i++) {
-			fputs(i ? ", {" : "{", f);
-			key_num(f, "f", s->peaks[c][i].f, "");
-			key_num(f, "receptance", s->peaks[c][i].amp, ", ");
-			fputc('}', f);
-		}
-		fputs("], \"re\": [", f);
+		fputs(", \"peaks\": ", f);
+		peaks_json(f, s->peaks[c], s->npeaks[c], "receptance");
+		fputs(", \"re\": [", f);
 		for (size_t i = 0; i < s->n; i++) {
 			fputs(i ? ", " : "", f);
 			report_number(f, s->h[c][i].re);
@@ -200,12 +194,9 @@ int report_frf_json(FILE *f, const vbix_frf_set *s)
 		}
 		fputs("]}", f);
 	}
-	fputs("},\n \"f\": [", f);
-	for (size_t i = 0; i < s->n; i++) {
-		fputs(i ? ", " : "", f);
-		report_number(f, s->f[i]);
-	}
-	fputs("]}\n", f);
+	fputs("},\n \"f\": ", f);
+	report_numbers(f, s->f, s->n);
+	fputs("}\n", f);
 	return ferror(f) ? -1 : 0;
 }
 
