@@ -74,6 +74,17 @@ int driveby_check(const vbix_model *m, const vbix_driveby_opts *o, vbix_error *e
 	return VBIX_OK;
 }
 
+int driveby_start(const vbix_model *m, const vbix_driveby_opts **o, vbix_driveby_opts *def, void *out, size_t size,
+		  vbix_error *err)
+{
+	memset(out, 0, size);
+	if (!*o) {
+		vbix_driveby_opts_default(def);
+		*o = def;
+	}
+	return driveby_check(m, *o, err);
+}
+
 int driveby_model(const vbix_model *m, const vbix_params *p, vbix_model **out, vbix_error *err)
 {
 	vbix_params q = *p;
@@ -255,12 +266,7 @@ int driveby_passage(const vbix_model *dm, const vbix_driveby_opts *o, vbix_drive
 int vbix_driveby_run(const vbix_model *m, const vbix_driveby_opts *o, vbix_driveby *d, vbix_error *err)
 {
 	vbix_driveby_opts def;
-	memset(d, 0, sizeof *d);
-	if (!o) {
-		vbix_driveby_opts_default(&def);
-		o = &def;
-	}
-	int rc = driveby_check(m, o, err);
+	int rc = driveby_start(m, &o, &def, d, sizeof *d, err);
 	if (rc)
 		return rc;
 	vbix_model *dm;

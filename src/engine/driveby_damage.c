@@ -10,7 +10,6 @@
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 #include <unistd.h>
 
 #include "driveby_internal.h"
@@ -123,12 +122,7 @@ int vbix_driveby_damage_run(const vbix_model *m, const vbix_driveby_opts *o, int
 			    vbix_driveby_damage *out, vbix_error *err)
 {
 	vbix_driveby_opts def;
-	memset(out, 0, sizeof *out);
-	if (!o) {
-		vbix_driveby_opts_default(&def);
-		o = &def;
-	}
-	int rc = driveby_check(m, o, err);
+	int rc = driveby_start(m, &o, &def, out, sizeof *out, err);
 	if (rc)
 		return rc;
 	if (nseeds < 1 || nseeds > MAX_SEEDS)
