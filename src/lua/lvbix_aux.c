@@ -171,6 +171,20 @@ lua_Integer vbl_opt_int(lua_State *L, int t, const char *key, lua_Integer def, l
 	return v;
 }
 
+/* t[key] as a finite number. */
+double vbl_opt_number(lua_State *L, int t, const char *key, double def, const char *fname)
+{
+	if (lua_type(L, t) != LUA_TTABLE)
+		return def;
+	lua_getfield(L, t, key);
+	int given = !lua_isnil(L, -1), ok = 0;
+	double v = given ? lua_tonumberx(L, -1, &ok) : def;
+	if (given && !(ok && isfinite(v)))
+		luaL_error(L, "%s: option '%s' must be a finite number, got %s", fname, key, luaL_typename(L, -1));
+	lua_pop(L, 1);
+	return v;
+}
+
 /* nil or a table. */
 void vbl_check_opts(lua_State *L, int idx)
 {

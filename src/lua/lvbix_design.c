@@ -55,20 +55,6 @@ static int opt_choice(lua_State *L, int t, const char *key, const char *const *n
 	return v;
 }
 
-static double opt_number(lua_State *L, int t, const char *key, double def)
-{
-	lua_getfield(L, t, key);
-	double v = def;
-	if (!lua_isnil(L, -1)) {
-		int ok = 0;
-		v = lua_tonumberx(L, -1, &ok);
-		if (!ok || !isfinite(v))
-			luaL_error(L, FNAME ": option '%s' must be a finite number, got %s", key, luaL_typename(L, -1));
-	}
-	lua_pop(L, 1);
-	return v;
-}
-
 /* t[key]: {lo, hi, n} or one number (fixed). */
 static void opt_grid(lua_State *L, int t, const char *key, vbix_design_axis *a)
 {
@@ -137,12 +123,12 @@ static void read_opts(lua_State *L, int t, const vbix_params *base, vbix_design_
 	o->response = opt_choice(L, t, "response", vbix_peak_names, o->response);
 	o->phase = opt_choice(L, t, "phase", vbix_phase_names, o->phase);
 	o->objective = opt_choice(L, t, "objective", vbix_objective_names, o->objective);
-	o->delta_max = opt_number(L, t, "delta_max", o->delta_max);
+	o->delta_max = vbl_opt_number(L, t, "delta_max", o->delta_max, FNAME);
 	o->ndepth = (int)vbl_opt_int(L, t, "depths", o->ndepth, 2, VBIX_DESIGN_MAX_DEPTHS, FNAME);
 	o->nseed = (int)vbl_opt_int(L, t, "seeds", o->nseed, 0, VBIX_DESIGN_MAX_SEEDS, FNAME);
 	o->max_iter = (int)vbl_opt_int(L, t, "iterations", o->max_iter, 0, 1000, FNAME);
 	o->jobs = (int)vbl_opt_int(L, t, "jobs", o->jobs, 0, 1024, FNAME);
-	o->tol_nu = o->tol_zeta = o->tol_beta = opt_number(L, t, "tol", o->tol_nu);
+	o->tol_nu = o->tol_zeta = o->tol_beta = vbl_opt_number(L, t, "tol", o->tol_nu, FNAME);
 	opt_grid(L, t, "nu", &o->nu);
 	opt_grid(L, t, "zeta", &o->zeta);
 	opt_grid(L, t, "beta", &o->beta);

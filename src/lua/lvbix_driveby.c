@@ -11,21 +11,6 @@
 #define VBL_STEP_COST 1.0
 #define VBL_FRF_COST 200.0 /* per frequency and case */
 
-/* Option key of the table at t: a number (def when absent). */
-static double opt_number(lua_State *L, int t, const char *key, double def, const char *fname)
-{
-	lua_getfield(L, t, key);
-	double v = def;
-	if (!lua_isnil(L, -1)) {
-		int ok = 0;
-		v = lua_tonumberx(L, -1, &ok);
-		if (!ok || !isfinite(v))
-			luaL_error(L, "%s: option '%s' must be a finite number", fname, key);
-	}
-	lua_pop(L, 1);
-	return v;
-}
-
 /* Option key of the table at t: one of names (def when absent). */
 static int opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname)
 {
@@ -248,7 +233,7 @@ int vbl_driveby(lua_State *L)
 		lua_pop(L, 2);
 	}
 	lua_pop(L, 1);
-	double fmax = opt_number(L, 2, "fmax", NAN, fn);
+	double fmax = vbl_opt_number(L, 2, "fmax", NAN, fn);
 	int has_fmax = !isnan(fmax);
 	const vbix_model *m = lm->m;
 	sandbox_charge(L, VBL_STEP_COST * passage_steps(m) * (1 + 2.0 * seeds), fn);
@@ -278,9 +263,9 @@ int vbl_frf(lua_State *L)
 	vbl_model *lm = check_args(L);
 	const vbix_model *m = lm->m;
 	const vbix_params *p = vbix_model_params(m);
-	double from = opt_number(L, 2, "from", 0, fn);
-	double to = opt_number(L, 2, "to", 3 * vbix_model_mode(m, 0)->omega_intact / (2 * M_PI), fn);
-	double load = opt_number(L, 2, "load", p->L / 2, fn), obs = opt_number(L, 2, "obs", p->x_obs, fn);
+	double from = vbl_opt_number(L, 2, "from", 0, fn);
+	double to = vbl_opt_number(L, 2, "to", 3 * vbix_model_mode(m, 0)->omega_intact / (2 * M_PI), fn);
+	double load = vbl_opt_number(L, 2, "load", p->L / 2, fn), obs = vbl_opt_number(L, 2, "obs", p->x_obs, fn);
 	lua_Integer n = vbl_opt_int(L, 2, "points", 2001, 2, VBIX_FRF_MAX_POINTS, fn);
 	sandbox_charge(L, VBL_FRF_COST * (double)n * VBIX_FRF_NCASES * vbix_model_nmodes(m), fn);
 	vbix_frf_set *s = lua_newuserdatauv(L, sizeof *s, 0);
