@@ -85,13 +85,15 @@ void vbl_number(lua_State *L, vbl_scratch *s, double v);
 /* The array t[1..#t] of numbers at idx in a buffer owned by s; *n its length. */
 double *vbl_numbers(lua_State *L, vbl_scratch *s, int idx, size_t *n, const char *fname, const char *what);
 
-/* Options table helpers: opt_bool/opt_int/opt_number read t[key] (def when
- * absent or when t is not a table); opt_int checks lo..hi, opt_number that
- * it is finite. vbl_check_opts: nil or a table. */
+/* Options table helpers: opt_bool/opt_int/opt_number/opt_choice read t[key]
+ * (def when absent or when t is not a table); opt_int checks lo..hi,
+ * opt_number that it is finite, opt_choice that it is one of names (its
+ * index is returned). vbl_check_opts: nil or a table. */
 int vbl_opt_bool(lua_State *L, int t, const char *key, int def);
 lua_Integer vbl_opt_int(lua_State *L, int t, const char *key, lua_Integer def, lua_Integer lo, lua_Integer hi,
 			const char *fname);
 double vbl_opt_number(lua_State *L, int t, const char *key, double def, const char *fname);
+int vbl_opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname);
 void vbl_check_opts(lua_State *L, int idx);
 
 /* The string at idx (a string or number), refused when it holds a NUL byte;

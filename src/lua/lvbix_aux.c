@@ -185,6 +185,34 @@ double vbl_opt_number(lua_State *L, int t, const char *key, double def, const ch
 	return v;
 }
 
+/* t[key], one of names (NULL-terminated), as its index. */
+int vbl_opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname)
+{
+	if (lua_type(L, t) != LUA_TTABLE)
+		return def;
+	lua_getfield(L, t, key);
+	int v = def;
+	if (!lua_isnil(L, -1)) {
+		const char *s = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+		for (v = 0; names[v] && strcmp(names[v], s); v++)
+			;
+		if (!names[v]) {
+			luaL_Buffer b;
+			luaL_buffinit(L, &b);
+			for (int i = 0; names[i]; i++) {
+				luaL_addstring(&b, i ? "|" : "");
+				luaL_addstring(&b, names[i]);
+			}
+			luaL_pushresult(&b);
+			const char *allowed = lua_tostring(L, -1);
+			const char *given = luaL_tolstring(L, -2, NULL);
+			luaL_error(L, "%s: option '%s' = '%s': allowed %s", fname, key, given, allowed);
+		}
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
 /* nil or a table. */
 void vbl_check_opts(lua_State *L, int idx)
 {

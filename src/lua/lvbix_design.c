@@ -29,32 +29,6 @@ static void check_keys(lua_State *L, int t)
 	}
 }
 
-/* t[key], one of names (NULL-terminated), as its index; def when absent. */
-static int opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def)
-{
-	lua_getfield(L, t, key);
-	int v = def;
-	if (!lua_isnil(L, -1)) {
-		const char *s = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
-		for (v = 0; names[v] && strcmp(names[v], s); v++)
-			;
-		if (!names[v]) {
-			luaL_Buffer b;
-			luaL_buffinit(L, &b);
-			for (int i = 0; names[i]; i++) {
-				luaL_addstring(&b, i ? "|" : "");
-				luaL_addstring(&b, names[i]);
-			}
-			luaL_pushresult(&b);
-			const char *allowed = lua_tostring(L, -1);
-			const char *given = luaL_tolstring(L, -2, NULL);
-			luaL_error(L, FNAME ": option '%s' = %s: allowed %s", key, given, allowed);
-		}
-	}
-	lua_pop(L, 1);
-	return v;
-}
-
 /* t[key]: {lo, hi, n} or one number (fixed). */
 static void opt_grid(lua_State *L, int t, const char *key, vbix_design_axis *a)
 {
@@ -120,9 +94,9 @@ static void read_opts(lua_State *L, int t, const vbix_params *base, vbix_design_
 	if (lua_type(L, t) != LUA_TTABLE)
 		return;
 	check_keys(L, t);
-	o->response = opt_choice(L, t, "response", vbix_peak_names, o->response);
-	o->phase = opt_choice(L, t, "phase", vbix_phase_names, o->phase);
-	o->objective = opt_choice(L, t, "objective", vbix_objective_names, o->objective);
+	o->response = vbl_opt_choice(L, t, "response", vbix_peak_names, o->response, FNAME);
+	o->phase = vbl_opt_choice(L, t, "phase", vbix_phase_names, o->phase, FNAME);
+	o->objective = vbl_opt_choice(L, t, "objective", vbix_objective_names, o->objective, FNAME);
 	o->delta_max = vbl_opt_number(L, t, "delta_max", o->delta_max, FNAME);
 	o->ndepth = (int)vbl_opt_int(L, t, "depths", o->ndepth, 2, VBIX_DESIGN_MAX_DEPTHS, FNAME);
 	o->nseed = (int)vbl_opt_int(L, t, "seeds", o->nseed, 0, VBIX_DESIGN_MAX_SEEDS, FNAME);

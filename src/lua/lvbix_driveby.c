@@ -2,7 +2,6 @@
  * response of a model as Lua tables (SCRIPTING.md). The engine's work is
  * charged to the sandbox's instruction budget. */
 #include <math.h>
-#include <string.h>
 
 #include <lauxlib.h>
 
@@ -10,33 +9,6 @@
 
 #define VBL_STEP_COST 1.0
 #define VBL_FRF_COST 200.0 /* per frequency and case */
-
-/* Option key of the table at t: one of names (def when absent). */
-static int opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname)
-{
-	lua_getfield(L, t, key);
-	int v = def;
-	if (!lua_isnil(L, -1)) {
-		const char *s = lua_tostring(L, -1);
-		v = -1;
-		for (int i = 0; s && names[i]; i++)
-			if (!strcmp(s, names[i]))
-				v = i;
-		if (v < 0) {
-			luaL_Buffer b;
-			luaL_buffinit(L, &b);
-			for (int i = 0; names[i]; i++) {
-				if (i)
-					luaL_addchar(&b, '|');
-				luaL_addstring(&b, names[i]);
-			}
-			luaL_pushresult(&b);
-			luaL_error(L, "%s: option '%s' = '%s': allowed %s", fname, key, s ? s : "?", lua_tostring(L, -1));
-		}
-	}
-	lua_pop(L, 1);
-	return v;
-}
 
 static void set_number(lua_State *L, const char *key, double v)
 {
@@ -213,9 +185,9 @@ int vbl_driveby(lua_State *L)
 	vbl_model *lm = check_args(L);
 	vbix_driveby_opts o;
 	vbix_driveby_opts_default(&o);
-	o.spectrum.window = opt_choice(L, 2, "window", vbix_window_names, o.spectrum.window, fn);
+	o.spectrum.window = vbl_opt_choice(L, 2, "window", vbix_window_names, o.spectrum.window, fn);
 	o.spectrum.pad = (int)vbl_opt_int(L, 2, "pad", o.spectrum.pad, 1, 64, fn);
-	o.signal = opt_choice(L, 2, "signal", vbix_driveby_signal_names, o.signal, fn);
+	o.signal = vbl_opt_choice(L, 2, "signal", vbix_driveby_signal_names, o.signal, fn);
 	o.with_tmd = vbl_opt_bool(L, 2, "tmd", 0);
 	int seeds = (int)vbl_opt_int(L, 2, "seeds", 1, 1, 10000, fn);
 	int jobs = (int)vbl_opt_int(L, 2, "jobs", 0, 0, 256, fn);
