@@ -65,33 +65,55 @@ static int check_point(const vbix_model *m, const char *what, double x, vbix_err
 	return VBIX_OK;
 }
 
-int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, vbix_receptance *h,
-		vbix_error *err)
+/* The receptance between two points at any frequency: the mode shapes at
+ * the load, the observation point and the TMDs, sampled once. */
+typedef struct {
+	const vbix_model *m;
+	int n, nt;
+	double load[VBIX_MAX_MODES], obs[VBIX_MAX_MODES];
+	double tmd[VBIX_MAX_TMDS][VBIX_MAX_MODES];
+} frf_points;
+
+static int points_init(const vbix_model *m, int with_tmd, double x_obs, double x_load, frf_points *P,
+		       vbix_error *err)
 {
 	int rc;
 	if ((rc = check_point(m, "x_obs", x_obs, err)) || (rc = check_point(m, "x_load", x_load, err)))
 		return rc;
+	P->m = m;
+	P->n = vbix_model_nmodes(m);
+	P->nt = with_tmd ? vbix_model_ntmd(m) : 0;
+	for (int j = 0; j < P->n; j++) {
+		P->load[j] = shape(m, j, x_load);
+		P->obs[j] = shape(m, j, x_obs);
+		for (int i = 0; i < P->nt; i++)
+			P->tmd[i][j] = shape(m, j, vbix_model_tmd(m, i)->x);
+	}
+	return VBIX_OK;
+}
+
+static int receptance(const frf_points *P, double f, vbix_receptance *h, vbix_error *err)
+{
 	if (!(f >= 0 && isfinite(f)))
 		return vbix_fail(err, VBIX_EINPUT, "frequency %g Hz: must be finite and >= 0", f);
-	const int n = vbix_model_nmodes(m), nt = with_tmd ? vbix_model_ntmd(m) : 0;
+	const vbix_model *m = P->m;
+	const int n = P->n;
 	const double zeta = vbix_model_params(m)->zeta, w = 2 * M_PI * f;
 	double complex a[VBIX_MAX_MODES * VBIX_MAX_MODES], b[VBIX_MAX_MODES];
-	memset(a, 0, sizeof a);
+	memset(a, 0, sizeof *a * (size_t)n * (size_t)n);
 	for (int j = 0; j < n; j++) {
 		const vbix_mode_info *mo = vbix_model_mode(m, j);
 		a[j * n + j] = mo->modal_mass * (mo->omega * mo->omega - w * w + 2 * _Complex_I * zeta * mo->omega * w);
-		b[j] = shape(m, j, x_load);
+		b[j] = P->load[j];
 	}
-	for (int i = 0; i < nt; i++) {
+	for (int i = 0; i < P->nt; i++) {
 		const vbix_tmd_info *t = vbix_model_tmd(m, i);
 		double complex s = t->k + _Complex_I * w * t->c, den = s - w * w * t->mass;
 		if (!(cabs(den) > 0))
 			return vbix_fail(err, VBIX_ENUMERIC, "TMD %d is undamped and resonant at f = %g Hz", i + 1,
 					 f);
 		double complex dyn = w * w * t->mass * s / den; /* the TMD's force per unit beam deflection */
-		double phi[VBIX_MAX_MODES];
-		for (int j = 0; j < n; j++)
-			phi[j] = shape(m, j, t->x);
+		const double *phi = P->tmd[i];
 		for (int r = 0; r < n; r++)
 			for (int c = 0; c < n; c++)
 				a[r * n + c] -= dyn * phi[r] * phi[c];
@@ -101,29 +123,35 @@ int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, 
 				 "bridge.zeta > 0 or another frequency)", f);
 	double complex hw = 0;
 	for (int j = 0; j < n; j++)
-		hw += shape(m, j, x_obs) * b[j];
+		hw += P->obs[j] * b[j];
 	h->re = creal(hw);
 	h->im = cimag(hw);
 	return VBIX_OK;
 }
 
+int vbix_frf_at(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, vbix_receptance *h,
+		vbix_error *err)
+{
+	frf_points P;
+	int rc = points_init(m, with_tmd, x_obs, x_load, &P, err);
+	return rc ? rc : receptance(&P, f, h, err);
+}
+
 int vbix_frf(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
 	     vbix_receptance *h, vbix_error *err)
 {
-	for (size_t i = 0; i < n; i++) {
-		int rc = vbix_frf_at(m, with_tmd, x_obs, x_load, f[i], &h[i], err);
-		if (rc)
-			return rc;
-	}
-	return VBIX_OK;
+	frf_points P;
+	int rc = n ? points_init(m, with_tmd, x_obs, x_load, &P, err) : VBIX_OK;
+	for (size_t i = 0; i < n && !rc; i++)
+		rc = receptance(&P, f[i], &h[i], err);
+	return rc;
 }
 
 /* |H| at f, or -1 on an error (err set). */
-static double magnitude(const vbix_model *m, int with_tmd, double x_obs, double x_load, double f, int *rc,
-			vbix_error *err)
+static double magnitude(const frf_points *P, double f, int *rc, vbix_error *err)
 {
 	vbix_receptance h;
-	*rc = vbix_frf_at(m, with_tmd, x_obs, x_load, f, &h, err);
+	*rc = receptance(P, f, &h, err);
 	if (*rc == VBIX_ENUMERIC) { /* exactly at an undamped resonance */
 		*rc = VBIX_OK;
 		return INFINITY;
@@ -131,8 +159,9 @@ static double magnitude(const vbix_model *m, int with_tmd, double x_obs, double 
 	return *rc ? -1.0 : hypot(h.re, h.im);
 }
 
-int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
-		   vbix_peak_found *peaks, int max, vbix_error *err)
+/* vbix_frf_peaks on the points P. */
+static int peaks_of(const frf_points *P, const double *f, size_t n, vbix_peak_found *peaks, int max,
+		    vbix_error *err)
 {
 	const double g = 0.5 * (sqrt(5.0) - 1.0);
 	int np = 0, rc = 0;
@@ -141,22 +170,22 @@ int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_loa
 		if (k > 0 && !(f[k] > f[k - 1]))
 			return vbix_fail(err, VBIX_EINPUT, "the frequencies must ascend (f[%zu] = %g Hz after %g Hz)",
 					 k, f[k], f[k - 1]), -1;
-		next = magnitude(m, with_tmd, x_obs, x_load, f[k], &rc, err);
+		next = magnitude(P, f[k], &rc, err);
 		if (rc)
 			return -1;
 		if (k >= 2 && cur > prev && cur >= next) {
 			double lo = f[k - 2], hi = f[k];
 			double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-			double m1 = magnitude(m, with_tmd, x_obs, x_load, x1, &rc, err), m2 = -1;
+			double m1 = magnitude(P, x1, &rc, err), m2 = -1;
 			if (!rc)
-				m2 = magnitude(m, with_tmd, x_obs, x_load, x2, &rc, err);
+				m2 = magnitude(P, x2, &rc, err);
 			for (int it = 0; !rc && it < GOLDEN_ITERATIONS; it++) {
 				if (m1 > m2) {
 					hi = x2, x2 = x1, m2 = m1, x1 = hi - g * (hi - lo);
-					m1 = magnitude(m, with_tmd, x_obs, x_load, x1, &rc, err);
+					m1 = magnitude(P, x1, &rc, err);
 				} else {
 					lo = x1, x1 = x2, m1 = m2, x2 = lo + g * (hi - lo);
-					m2 = magnitude(m, with_tmd, x_obs, x_load, x2, &rc, err);
+					m2 = magnitude(P, x2, &rc, err);
 				}
 			}
 			if (rc)
@@ -168,6 +197,15 @@ int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_loa
 		cur = next;
 	}
 	return np;
+}
+
+int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_load, const double *f, size_t n,
+		   vbix_peak_found *peaks, int max, vbix_error *err)
+{
+	frf_points P;
+	if (n && max > 0 && points_init(m, with_tmd, x_obs, x_load, &P, err))
+		return -1;
+	return peaks_of(&P, f, n, peaks, max, err);
 }
 
 const char *const vbix_frf_case_names[] = {"intact", "intact_tmd", "damaged", "damaged_tmd", NULL};
@@ -184,21 +222,21 @@ void vbix_frf_set_free(vbix_frf_set *s)
 static int frf_case(const vbix_model *m, int with_tmd, int c, vbix_frf_set *s, vbix_error *err)
 {
 	vbix_receptance h0;
-	int rc = VBIX_OK;
+	frf_points P;
+	int rc = points_init(m, with_tmd, s->x_obs, s->x_load, &P, err);
 	/* an undamped beam's exact resonance on the grid: infinite, not an error */
 	for (size_t i = 0; i < s->n && !rc; i++)
-		if ((rc = vbix_frf_at(m, with_tmd, s->x_obs, s->x_load, s->f[i], &s->h[c][i], err)) == VBIX_ENUMERIC) {
+		if ((rc = receptance(&P, s->f[i], &s->h[c][i], err)) == VBIX_ENUMERIC) {
 			s->h[c][i].re = INFINITY;
 			s->h[c][i].im = 0.0;
 			rc = VBIX_OK;
 		}
 	if (!rc)
-		rc = vbix_frf_at(m, with_tmd, s->x_obs, s->x_load, 0.0, &h0, err);
+		rc = receptance(&P, 0.0, &h0, err);
 	if (rc)
 		return rc;
 	s->static_h[c] = h0.re;
-	s->npeaks[c] = vbix_frf_peaks(m, with_tmd, s->x_obs, s->x_load, s->f, s->n, s->peaks[c], VBIX_FRF_MAX_PEAKS,
-				      err);
+	s->npeaks[c] = peaks_of(&P, s->f, s->n, s->peaks[c], VBIX_FRF_MAX_PEAKS, err);
 	s->has[c] = 1;
 	return s->npeaks[c] < 0 ? err->code : VBIX_OK;
 }
