@@ -159,9 +159,10 @@ static double magnitude(const frf_points *P, double f, int *rc, vbix_error *err)
 	return *rc ? -1.0 : hypot(h.re, h.im);
 }
 
-/* vbix_frf_peaks on the points P. */
-static int peaks_of(const frf_points *P, const double *f, size_t n, vbix_peak_found *peaks, int max,
-		    vbix_error *err)
+/* vbix_frf_peaks on the points P; |H| on the grid f from h when given (the
+ * receptance there, computed already). */
+static int peaks_of(const frf_points *P, const double *f, const vbix_receptance *h, size_t n,
+		    vbix_peak_found *peaks, int max, vbix_error *err)
 {
 	const double g = 0.5 * (sqrt(5.0) - 1.0);
 	int np = 0, rc = 0;
@@ -170,7 +171,7 @@ static int peaks_of(const frf_points *P, const double *f, size_t n, vbix_peak_fo
 		if (k > 0 && !(f[k] > f[k - 1]))
 			return vbix_fail(err, VBIX_EINPUT, "the frequencies must ascend (f[%zu] = %g Hz after %g Hz)",
 					 k, f[k], f[k - 1]), -1;
-		next = magnitude(P, f[k], &rc, err);
+		next = h ? hypot(h[k].re, h[k].im) : magnitude(P, f[k], &rc, err);
 		if (rc)
 			return -1;
 		if (k >= 2 && cur > prev && cur >= next) {
@@ -205,7 +206,7 @@ int vbix_frf_peaks(const vbix_model *m, int with_tmd, double x_obs, double x_loa
 	frf_points P;
 	if (n && max > 0 && points_init(m, with_tmd, x_obs, x_load, &P, err))
 		return -1;
-	return peaks_of(&P, f, n, peaks, max, err);
+	return peaks_of(&P, f, NULL, n, peaks, max, err);
 }
 
 const char *const vbix_frf_case_names[] = {"intact", "intact_tmd", "damaged", "damaged_tmd", NULL};
@@ -236,7 +237,7 @@ static int frf_case(const vbix_model *m, int with_tmd, int c, vbix_frf_set *s, v
 	if (rc)
 		return rc;
 	s->static_h[c] = h0.re;
-	s->npeaks[c] = peaks_of(&P, s->f, s->n, s->peaks[c], VBIX_FRF_MAX_PEAKS, err);
+	s->npeaks[c] = peaks_of(&P, s->f, s->h[c], s->n, s->peaks[c], VBIX_FRF_MAX_PEAKS, err);
 	s->has[c] = 1;
 	return s->npeaks[c] < 0 ? err->code : VBIX_OK;
 }
