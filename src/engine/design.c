@@ -106,6 +106,11 @@ static double scenario_value(const search *S, const char *key, const int idx[3],
 	return base_value;
 }
 
+static const vbix_design_axis *var_axis(const vbix_design_opts *o, int v)
+{
+	return v == NU ? &o->nu : v == ZETA ? &o->zeta : &o->beta;
+}
+
 /* Fills e->pt from its peaks. */
 static void summarise(const search *S, evaluated *e)
 {
@@ -139,7 +144,7 @@ static void summarise(const search *S, evaluated *e)
 	p->control_at_worst = control_pct(e->without[worst], e->with[worst]);
 	p->objective = S->o->objective == VBIX_OBJECTIVE_CONTROL ? 1 - p->control_min / 100 : p->worst;
 	for (int v = 0; v < NVAR; v++) {
-		const vbix_design_axis *ax = v == NU ? &S->o->nu : v == ZETA ? &S->o->zeta : &S->o->beta;
+		const vbix_design_axis *ax = var_axis(S->o, v);
 		if (S->searched[v] && (e->d.x[v] <= ax->lo || e->d.x[v] >= ax->hi))
 			p->on_bound = 1;
 	}
@@ -288,11 +293,6 @@ static int evaluate(search *S, const design *d, int nd, evaluated **out, vbix_er
 static double axis_value(const vbix_design_axis *a, int i)
 {
 	return a->n > 1 ? a->lo + (a->hi - a->lo) * i / (a->n - 1) : a->lo;
-}
-
-static const vbix_design_axis *var_axis(const vbix_design_opts *o, int v)
-{
-	return v == NU ? &o->nu : v == ZETA ? &o->zeta : &o->beta;
 }
 
 /* The grid over the searched variables; *best its lowest worst peak (the
