@@ -171,6 +171,48 @@ lua_Integer vbl_opt_int(lua_State *L, int t, const char *key, lua_Integer def, l
 	return v;
 }
 
+/* t[key] as a finite number. */
+double vbl_opt_number(lua_State *L, int t, const char *key, double def, const char *fname)
+{
+	if (lua_type(L, t) != LUA_TTABLE)
+		return def;
+	lua_getfield(L, t, key);
+	int given = !lua_isnil(L, -1), ok = 0;
+	double v = given ? lua_tonumberx(L, -1, &ok) : def;
+	if (given && !(ok && isfinite(v)))
+		luaL_error(L, "%s: option '%s' must be a finite number, got %s", fname, key, luaL_typename(L, -1));
+	lua_pop(L, 1);
+	return v;
+}
+
+/* t[key], one of names (NULL-terminated), as its index. */
+int vbl_opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname)
+{
+	if (lua_type(L, t) != LUA_TTABLE)
+		return def;
+	lua_getfield(L, t, key);
+	int v = def;
+	if (!lua_isnil(L, -1)) {
+		const char *s = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+		for (v = 0; names[v] && strcmp(names[v], s); v++)
+			;
+		if (!names[v]) {
+			luaL_Buffer b;
+			luaL_buffinit(L, &b);
+			for (int i = 0; names[i]; i++) {
+				luaL_addstring(&b, i ? "|" : "");
+				luaL_addstring(&b, names[i]);
+			}
+			luaL_pushresult(&b);
+			const char *allowed = lua_tostring(L, -1);
+			const char *given = luaL_tolstring(L, -2, NULL);
+			luaL_error(L, "%s: option '%s' = '%s': allowed %s", fname, key, given, allowed);
+		}
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
 /* nil or a table. */
 void vbl_check_opts(lua_State *L, int idx)
 {

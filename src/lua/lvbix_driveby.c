@@ -2,7 +2,6 @@
  * response of a model as Lua tables (SCRIPTING.md). The engine's work is
  * charged to the sandbox's instruction budget. */
 #include <math.h>
-#include <string.h>
 
 #include <lauxlib.h>
 
@@ -10,48 +9,6 @@
 
 #define VBL_STEP_COST 1.0
 #define VBL_FRF_COST 200.0 /* per frequency and case */
-
-/* Option key of the table at t: a number (def when absent). */
-static double opt_number(lua_State *L, int t, const char *key, double def, const char *fname)
-{
-	lua_getfield(L, t, key);
-	double v = def;
-	if (!lua_isnil(L, -1)) {
-		int ok = 0;
-		v = lua_tonumberx(L, -1, &ok);
-		if (!ok || !isfinite(v))
-			luaL_error(L, "%s: option '%s' must be a finite number", fname, key);
-	}
-	lua_pop(L, 1);
-	return v;
-}
-
-/* Option key of the table at t: one of names (def when absent). */
-static int opt_choice(lua_State *L, int t, const char *key, const char *const *names, int def, const char *fname)
-{
-	lua_getfield(L, t, key);
-	int v = def;
-	if (!lua_isnil(L, -1)) {
-		const char *s = lua_tostring(L, -1);
-		v = -1;
-		for (int i = 0; s && names[i]; i++)
-			if (!strcmp(s, names[i]))
-				v = i;
-		if (v < 0) {
-			luaL_Buffer b;
-			luaL_buffinit(L, &b);
-			for (int i = 0; names[i]; i++) {
-				if (i)
-					luaL_addchar(&b, '|');
-				luaL_addstring(&b, names[i]);
-			}
-			luaL_pushresult(&b);
-			luaL_error(L, "%s: option '%s' = '%s': allowed %s", fname, key, s ? s : "?", lua_tostring(L, -1));
-		}
-	}
-	lua_pop(L, 1);
-	return v;
-}
 
 static void set_number(lua_State *L, const char *key, double v)
 {
@@ -73,13 +30,7 @@ static void push_array(lua_State *L, const double *x, size_t n)
 static void push_stat(lua_State *L, const vbix_stat *s)
 {
 	lua_createtable(L, 0, 6);
-	lua_pushinteger(L, (lua_Integer)s->n);
-	lua_setfield(L, -2, "n");
-	set_number(L, "mean", s->mean);
-	set_number(L, "sd", s->sd);
-	set_number(L, "p95", s->p95);
-	set_number(L, "min", s->min);
-	set_number(L, "max", s->max);
+	vbl_set_stat(L, s);
 }
 
 static void push_damage(lua_State *L, const vbix_driveby_damage *d)
@@ -111,6 +62,18 @@ static void push_damage(lua_State *L, const vbix_driveby_damage *d)
 		lua_rawseti(L, -2, k + 1);
 	}
 	lua_setfield(L, -2, "seeds");
+}
+
+/* {{f = Hz, [amp_key] = height}, ...} of the np peaks pk. */
+static void push_peaks(lua_State *L, const vbix_peak_found *pk, int np, const char *amp_key)
+{
+	lua_createtable(L, np, 0);
+	for (int i = 0; i < np; i++) {
+		lua_createtable(L, 0, 2);
+		set_number(L, "f", pk[i].f);
+		set_number(L, amp_key, pk[i].amp);
+		lua_rawseti(L, -2, i + 1);
+	}
 }
 
 static void push_driveby(lua_State *L, const vbix_driveby *d, double fmax, int signals)
@@ -172,13 +135,7 @@ static void push_driveby(lua_State *L, const vbix_driveby *d, double fmax, int s
 	for (int s = 0; s < VBIX_DB_NSIGNAL; s++) {
 		vbix_peak_found pk[8];
 		int np = vbix_spectrum_peaks(&d->spec[s], 0, fmax, pk, 8);
-		lua_createtable(L, np, 0);
-		for (int i = 0; i < np; i++) {
-			lua_createtable(L, 0, 2);
-			set_number(L, "f", pk[i].f);
-			set_number(L, "amp", pk[i].amp);
-			lua_rawseti(L, -2, i + 1);
-		}
+		push_peaks(L, pk, np, "amp");
 		lua_setfield(L, -2, vbix_driveby_signal_names[s]);
 	}
 	lua_setfield(L, -2, "peaks");
@@ -207,10 +164,10 @@ static double passage_steps(const vbix_model *m)
 	return dt > 0 && isfinite(t) ? t / dt + 1.0 : 1.0;
 }
 
-/* m:driveby{window, pad, signal, band = {lo, hi}, tmd, seeds, jobs, fmax, signals} */
-int vbl_driveby(lua_State *L)
+/* The model at 1 of m:driveby / m:frf, with the options at 2 (an empty
+ * table when none are given); stops there in describe mode. */
+static vbl_model *check_args(lua_State *L)
 {
-	const char *fn = "driveby";
 	vbl_model *lm = vbl_check_model(L, 1);
 	vbl_check_opts(L, 2);
 	vbl_guard(L, vbl_ctx_of(L));
@@ -218,11 +175,19 @@ int vbl_driveby(lua_State *L)
 		lua_settop(L, 1);
 		lua_newtable(L);
 	}
+	return lm;
+}
+
+/* m:driveby{window, pad, signal, band = {lo, hi}, tmd, seeds, jobs, fmax, signals} */
+int vbl_driveby(lua_State *L)
+{
+	const char *fn = "driveby";
+	vbl_model *lm = check_args(L);
 	vbix_driveby_opts o;
 	vbix_driveby_opts_default(&o);
-	o.spectrum.window = opt_choice(L, 2, "window", vbix_window_names, o.spectrum.window, fn);
+	o.spectrum.window = vbl_opt_choice(L, 2, "window", vbix_window_names, o.spectrum.window, fn);
 	o.spectrum.pad = (int)vbl_opt_int(L, 2, "pad", o.spectrum.pad, 1, 64, fn);
-	o.signal = opt_choice(L, 2, "signal", vbix_driveby_signal_names, o.signal, fn);
+	o.signal = vbl_opt_choice(L, 2, "signal", vbix_driveby_signal_names, o.signal, fn);
 	o.with_tmd = vbl_opt_bool(L, 2, "tmd", 0);
 	int seeds = (int)vbl_opt_int(L, 2, "seeds", 1, 1, 10000, fn);
 	int jobs = (int)vbl_opt_int(L, 2, "jobs", 0, 0, 256, fn);
@@ -240,7 +205,7 @@ int vbl_driveby(lua_State *L)
 		lua_pop(L, 2);
 	}
 	lua_pop(L, 1);
-	double fmax = opt_number(L, 2, "fmax", NAN, fn);
+	double fmax = vbl_opt_number(L, 2, "fmax", NAN, fn);
 	int has_fmax = !isnan(fmax);
 	const vbix_model *m = lm->m;
 	sandbox_charge(L, VBL_STEP_COST * passage_steps(m) * (1 + 2.0 * seeds), fn);
@@ -267,18 +232,12 @@ int vbl_driveby(lua_State *L)
 int vbl_frf(lua_State *L)
 {
 	const char *fn = "frf";
-	vbl_model *lm = vbl_check_model(L, 1);
-	vbl_check_opts(L, 2);
-	vbl_guard(L, vbl_ctx_of(L));
-	if (lua_isnoneornil(L, 2)) {
-		lua_settop(L, 1);
-		lua_newtable(L);
-	}
+	vbl_model *lm = check_args(L);
 	const vbix_model *m = lm->m;
 	const vbix_params *p = vbix_model_params(m);
-	double from = opt_number(L, 2, "from", 0, fn);
-	double to = opt_number(L, 2, "to", 3 * vbix_model_mode(m, 0)->omega_intact / (2 * M_PI), fn);
-	double load = opt_number(L, 2, "load", p->L / 2, fn), obs = opt_number(L, 2, "obs", p->x_obs, fn);
+	double from = vbl_opt_number(L, 2, "from", 0, fn);
+	double to = vbl_opt_number(L, 2, "to", 3 * vbix_model_mode(m, 0)->omega_intact / (2 * M_PI), fn);
+	double load = vbl_opt_number(L, 2, "load", p->L / 2, fn), obs = vbl_opt_number(L, 2, "obs", p->x_obs, fn);
 	lua_Integer n = vbl_opt_int(L, 2, "points", 2001, 2, VBIX_FRF_MAX_POINTS, fn);
 	sandbox_charge(L, VBL_FRF_COST * (double)n * VBIX_FRF_NCASES * vbix_model_nmodes(m), fn);
 	vbix_frf_set *s = lua_newuserdatauv(L, sizeof *s, 0);
@@ -308,13 +267,7 @@ int vbl_frf(lua_State *L)
 			}
 			lua_setfield(L, -2, names[k]);
 		}
-		lua_createtable(L, s->npeaks[c], 0);
-		for (int i = 0; i < s->npeaks[c]; i++) {
-			lua_createtable(L, 0, 2);
-			set_number(L, "f", s->peaks[c][i].f);
-			set_number(L, "receptance", s->peaks[c][i].amp);
-			lua_rawseti(L, -2, i + 1);
-		}
+		push_peaks(L, s->peaks[c], s->npeaks[c], "receptance");
 		lua_setfield(L, -2, "peaks");
 		lua_setfield(L, -2, vbix_frf_case_names[c]);
 	}
