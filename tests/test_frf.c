@@ -128,6 +128,26 @@ static void test_two_dof(void)
 		CHECK_CLOSE(mag(m, 1, x, x, w / (2 * M_PI)), cabs(h), 1e-9, 0, "2-DOF receptance at %.1f f1", r);
 	}
 	vbix_model_free(m);
+	/* the TMD off midspan, at 0.3 L, the load at 0.6 L and the response at
+	 * 0.45 L: each point enters through sin(pi x / L) (the mode is 1 at
+	 * midspan), the TMD's coupling through its own point squared */
+	vbix_error err;
+	if (!CHECK(vbix_param_set(&p, "tmd.x", "13.5", &err) == VBIX_OK, "tmd.x: %s", err.msg) || !(m = build(&p)))
+		return;
+	mo = vbix_model_mode(m, 0);
+	t = vbix_model_tmd(m, 0);
+	M = mo->modal_mass, K = M * mo->omega * mo->omega;
+	const double xt = 0.3 * p.L, xl = 0.6 * p.L, xo = 0.45 * p.L;
+	CHECK_CLOSE(t->x, xt, 1e-12, 0, "the TMD at 0.3 L");
+	const double pt = sin(M_PI * xt / p.L), pl = sin(M_PI * xl / p.L), po = sin(M_PI * xo / p.L);
+	for (double r = 0.5; r < 1.6; r += 0.1) {
+		double w = r * mo->omega;
+		double complex kz = t->k + _Complex_I * w * t->c;
+		double complex h = po * pl / ((K - w * w * M) - pt * pt * w * w * t->mass * kz / (kz - w * w * t->mass));
+		CHECK_CLOSE(mag(m, 1, xo, xl, w / (2 * M_PI)), cabs(h), 1e-9, 0,
+			    "2-DOF receptance, TMD at 0.3 L, load 0.6 L, response 0.45 L, at %.1f f1", r);
+	}
+	vbix_model_free(m);
 }
 
 static void test_den_hartog(void)
@@ -184,5 +204,5 @@ int main(void)
 	test_two_dof();
 	test_den_hartog();
 	test_bad_input();
-	return check_summary(30);
+	return check_summary(75);
 }

@@ -217,6 +217,9 @@ do
 		close(s.mean, mean, 1e-12, c[1] .. " mean")
 		close(s.sd, sd, 1e-9, c[1] .. " sd")
 		close(s.p95, p95, 1e-12, c[1] .. " p95")
+		local x = values(c[3])
+		table.sort(x)
+		check(s.min == x[1] and s.max == x[#x] and s.min < s.max, c[1] .. " min and max")
 		check(s.unit == c[4], c[1] .. " unit " .. tostring(s.unit))
 	end
 
