@@ -1,10 +1,10 @@
-/* The free phase as one affine map (docs/physics.md §7.6). Once every axle
+/* The free phase as one affine map (docs/physics.md §7.7). Once every axle
  * is on the smooth road, the bridge, its TMDs and the vehicle are linear
  * and time-invariant: the exact step is a fixed map of the state
  * z = (q, q', s, s'), z1 = P z0 + p, and every output of a sample is
  * affine in the state, y = C z + c. Both are read off the solver's own
  * step and sample by stepping unit states, so the physics is written once;
- * a step then costs two small matrix-vector products. */
+ * a step then costs one small matrix-vector product. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
