@@ -398,13 +398,17 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		for (int j = 0; j < n; j++)
 			S->W[e][j] = z * S->y[e][j];
 	} else {
+		/* row by row of y, so that the loop over the modes is the inner one */
 		for (int a = 0; a < nmov; a++) {
 			int e = act[a];
-			for (int j = 0; j < n; j++) {
-				double w = 0.0;
-				for (int b = 0; b < nmov; b++)
-					w += S->Z[e][act[b]] * S->y[act[b]][j];
-				S->W[e][j] = w;
+			double *w = S->W[e];
+			const double z0 = S->Z[e][act[0]], *y0 = S->y[act[0]];
+			for (int j = 0; j < n; j++)
+				w[j] = z0 * y0[j];
+			for (int b = 1; b < nmov; b++) {
+				const double z = S->Z[e][act[b]], *yb = S->y[act[b]];
+				for (int j = 0; j < n; j++)
+					w[j] += z * yb[j];
 			}
 		}
 	}
