@@ -3,7 +3,8 @@
  * output of the run, the peaks, their times, the strokes, the cracks'
  * moments, the envelope and every history row, for the paper's cracked
  * bridge with a TMD, a five-axle truck with two TMDs, a half car and a
- * bare moving force, with and without TMDs. The two differ in rounding
+ * bare moving force, with and without TMDs, and the paper's case and the
+ * truck on rough roads (the vehicle driven by the road in the free phase). The two differ in rounding
  * only. The references of the free phase itself are elsewhere: the
  * undamped 20 s free phase against DOP853 (test_free_phase), fine Newmark
  * (test_solver), the braking stop's statics (test_solver). */
@@ -120,9 +121,20 @@ int main(void)
 	compare(&p, "half car, accelerating");
 
 	vbix_params_default(&p);
+	set(&p, "road.class", "C");
+	set(&p, "crack.depth", "0.3");
+	compare(&p, "the paper's case on a class-C road");
+
+	vbix_params_default(&p);
+	set(&p, "vehicle.model", "truck5");
+	set(&p, "road.class", "D");
+	set(&p, "road.seed", "7");
+	compare(&p, "truck5 on a class-D road");
+
+	vbix_params_default(&p);
 	set(&p, "vehicle.model", "force");
 	set(&p, "bridge.zeta", "0");
 	set(&p, "sim.t_free", "20");
 	compare(&p, "moving force, undamped beam, 20 s free phase");
-	return check_summary(93);
+	return check_summary(140);
 }

@@ -1,8 +1,9 @@
 /* The free phase as one affine map (docs/physics.md §7.7). Once every axle
- * is on the smooth road, the bridge, its TMDs and the vehicle are linear
- * and time-invariant: the exact step is a fixed map of the state
- * z = (q, q', s, s'), z1 = P z0 + p, and every output of a sample is
- * affine in the state, y = C z + c. Both are read off the solver's own
+ * is off the span, the bridge, its TMDs and the vehicle are linear and
+ * time-invariant: the exact step is a fixed map of the state
+ * z = (q, q', s, s') and of the road under the axles (u), z1 = P (z0, u0,
+ * u1) + p, and every output of a sample is affine in them,
+ * y = C (z, u) + c. Both are read off the solver's own
  * step and sample by stepping unit states, so the physics is written once;
  * a step then costs one small matrix-vector product. */
 #include <math.h>
@@ -11,12 +12,16 @@
 
 #include "solver_free.h"
 
-/* The map: rows nz + ny of the state's length nzp (padded with zeros to a
- * multiple of 4), out = A z + b: the next state z1 = P z + p, then the
- * outputs there, y = C z1 + c = (C P) z + (C p + c) (outputs' order: the
- * peaks' values, fc, the axles' forces, the strokes, the load effects). */
+/* The map: rows nz + ny of the input's length nxp (padded with zeros to a
+ * multiple of 4), out = A x + b: the next state z1 = P x + p, then the
+ * outputs there, y = C (z1, u1) + c (outputs' order: the peaks' values,
+ * fc, the axles' forces, the strokes, the load effects). On a rough road
+ * the vehicle is driven by it: the road under the axles at both ends of
+ * the step enters as u0 and u1. */
 typedef struct {
-	int nz, nzp, ny, rows; /* rows: nz + ny padded with zero rows to a multiple of 4 */
+	int nz, ny, rows; /* rows: nz + ny padded with zero rows to a multiple of 4 */
+	int nu, nx, nxp;  /* the road (r, r') under each axle, nu values (0 on a smooth road), and the
+			   * map's input x = (z0, u0, u1) of the step from t0 to t1, nx values, padded to nxp */
 	int nax, ntmd, nloads;
 	double *A, *b;
 } free_map;
@@ -58,61 +63,90 @@ static void outputs(sys *S, const out_state *o, const free_map *fm, double t, do
 	memcpy(y + VBIX_NPEAK + 1 + fm->nax, b.stroke, sizeof(double) * fm->ntmd);
 }
 
+/* The road under each axle, (r, r') a pair, into u or from it. */
+static void get_road(const sys *S, double *u)
+{
+	for (int a = 0; a < S->nax; a++)
+		u[2 * a] = S->lk[a].r, u[2 * a + 1] = S->lk[a].rd;
+}
+
+static void set_road(sys *S, const double *u, int nu)
+{
+	for (int a = 0; 2 * a < nu; a++)
+		S->lk[a].r = u[2 * a], S->lk[a].rd = u[2 * a + 1];
+}
+
 /* Reads the map off S's step to t1 (s) and its sample, on a copy of S
- * (each probe sets the whole state, so one copy serves them all). */
+ * whose model has no road, so that the probes set the road under the
+ * axles themselves (each probe sets the whole state, so one copy serves
+ * them all). */
 static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 {
-	const int nz = fm->nz = 2 * (S->n + S->ns), nzp = fm->nzp = (nz + 3) & ~3;
+	const int nz = fm->nz = 2 * (S->n + S->ns), nu = fm->nu = S->m->road ? 2 * S->nax : 0;
+	const int nx = fm->nx = nz + 2 * nu, nxp = fm->nxp = (nx + 3) & ~3, nc = nz + nu;
 	fm->nax = S->nax, fm->ntmd = S->ntmd;
 	fm->nloads = o->with_loads ? out_load_count(o) : 0;
 	const int ny = fm->ny = VBIX_NPEAK + 1 + fm->nax + fm->ntmd + fm->nloads;
 	fm->rows = (nz + ny + 3) & ~3;
-	fm->A = calloc((size_t)nzp * (size_t)fm->rows, sizeof(double));
+	fm->A = calloc((size_t)nxp * (size_t)fm->rows, sizeof(double));
 	fm->b = calloc((size_t)fm->rows, sizeof(double));
-	double *P = fm->A, *p = fm->b, *C = malloc(sizeof(double) * (size_t)ny * (size_t)nz),
+	double *P = fm->A, *p = fm->b, *C = malloc(sizeof(double) * (size_t)ny * (size_t)nc),
 	       *c = malloc(sizeof(double) * (size_t)ny);
 	sys *w = malloc(sizeof *w);
-	double *z = calloc((size_t)nzp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
-	int rc = !fm->A || !fm->b || !C || !c || !w || !z || !y ? VBIX_ENOMEM : VBIX_OK;
-	if (!rc)
+	vbix_model *smooth = malloc(sizeof *smooth);
+	double *x = calloc((size_t)nxp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
+	int rc = !fm->A || !fm->b || !C || !c || !w || !smooth || !x || !y ? VBIX_ENOMEM : VBIX_OK;
+	if (!rc) {
 		memcpy(w, S, sizeof *S);
-	/* column i of P and C from the unit state e_i less the constant parts
-	 * p and c, from the zero state (i = -1) */
-	for (int i = -1; i < nz && !rc; i++) {
-		memset(z, 0, sizeof(double) * (size_t)nzp);
+		*smooth = *S->m;
+		smooth->road = NULL;
+		w->m = smooth;
+	}
+	/* column i of P over x = (z0, u0, u1) from the unit vector e_i, and of
+	 * C over (z, u), less the constant parts p and c from zero (i = -1) */
+	for (int i = -1; i < nx && !rc; i++) {
+		memset(x, 0, sizeof(double) * (size_t)nxp);
 		if (i >= 0)
-			z[i] = 1.0;
-		put_z(w, z);
-		outputs(w, o, fm, t1, y);
-		for (int r = 0; r < ny; r++) {
-			if (i < 0)
-				c[r] = y[r];
-			else
-				C[r * nz + i] = y[r] - c[r];
+			x[i] = 1.0;
+		if (i < nc) {
+			set_road(w, x + nz, nu);
+			put_z(w, x);
+			outputs(w, o, fm, t1, y);
+			for (int r = 0; r < ny; r++) {
+				if (i < 0)
+					c[r] = y[r];
+				else
+					C[r * nc + i] = y[r] - c[r];
+			}
 		}
+		set_road(w, x + nz, nu);
+		put_z(w, x);
+		set_road(w, x + nz + nu, nu);
 		if ((rc = solver_step(w, t1)) != 0)
 			break;
-		get_z(w, z);
+		get_z(w, x);
 		for (int r = 0; r < nz; r++) {
 			if (i < 0)
-				p[r] = z[r];
+				p[r] = x[r];
 			else
-				P[r * nzp + i] = z[r] - p[r];
+				P[r * nxp + i] = x[r] - p[r];
 		}
 	}
-	/* the outputs' rows: C P and C p + c */
+	/* the outputs' rows: y1 = C (z1, u1) + c with z1 = P x + p */
 	for (int r = 0; r < ny && !rc; r++) {
-		double *row = fm->A + (size_t)(nz + r) * (size_t)nzp;
+		double *row = fm->A + (size_t)(nz + r) * (size_t)nxp;
 		double sb = c[r];
 		for (int k = 0; k < nz; k++) {
-			const double crk = C[r * nz + k];
+			const double crk = C[r * nc + k];
 			sb += crk * p[k];
-			for (int i = 0; i < nz; i++)
-				row[i] += crk * P[k * nzp + i];
+			for (int i = 0; i < nx; i++)
+				row[i] += crk * P[k * nxp + i];
 		}
+		for (int k = 0; k < nu; k++)
+			row[nz + nu + k] += C[r * nc + nz + k];
 		fm->b[nz + r] = sb;
 	}
-	free(w), free(z), free(y), free(C), free(c);
+	free(w), free(smooth), free(x), free(y), free(C), free(c);
 	return rc;
 }
 
@@ -136,8 +170,8 @@ static inline __attribute__((always_inline)) void affine_n(int rows, const doubl
 	for (int r = 0; r < rows; r += 4) {
 		const double *a = A + (size_t)r * 4 * (size_t)nv;
 		v4 s[4] = {{0.0}};
-		for (int i = 0; i < 4; i++)
-			for (int j = 0; j < nv; j++) {
+		for (int j = 0; j < nv; j++)
+			for (int i = 0; i < 4; i++) {
 				v4 aij;
 				memcpy(&aij, a + (size_t)(i * nv + j) * 4, sizeof aij);
 				s[i] += aij * xv[j];
@@ -175,7 +209,7 @@ SOLVER_HOT static void affine(int rows, int nzp, const double *A, const double *
 
 int solver_free_applies(const sys *S, long n_free)
 {
-	if (!S->exact || S->m->road)
+	if (!S->exact)
 		return 0;
 	for (int e = 0; e < S->nax; e++)
 		if (S->lk[e].on_beam)
@@ -188,14 +222,16 @@ int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, 
 {
 	free_map fm = {0};
 	int rc = map_make(S, o, &fm, t0 + dt);
-	const int nz = fm.nz;
-	double *z = calloc((size_t)fm.nzp, sizeof(double)), *out = calloc((size_t)fm.rows + 1, sizeof(double));
-	if (rc || !z || !out) {
-		free(z), free(out), map_free(&fm);
+	const int nz = fm.nz, nu = fm.nu;
+	double *x = calloc((size_t)fm.nxp, sizeof(double)), *out = calloc((size_t)fm.rows + 1, sizeof(double));
+	if (rc || !x || !out) {
+		free(x), free(out), map_free(&fm);
 		return rc == VBIX_ENOMEM || !rc ? vbix_fail(err, VBIX_ENOMEM, "out of memory")
 						: vbix_fail(err, VBIX_ENUMERIC, "solver: singular system in the free phase");
 	}
-	get_z(S, z);
+	get_z(S, x);
+	if (nu)
+		get_road(S, x + nz);
 	const double *y = out + nz, *fa = y + VBIX_NPEAK + 1, *stroke = fa + fm.nax;
 	out_sample smp = {0};
 	smp.fc_defined = S->lk[0].dof >= 0;
@@ -203,24 +239,27 @@ int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, 
 	smp.axle_force = fa;
 	smp.ntmd = S->ntmd;
 	smp.stroke = stroke;
-	smp.tmd_disp = z + 2 * S->n + S->nv;
+	smp.tmd_disp = x + 2 * S->n + S->nv;
 	smp.nmodes = S->n;
 	smp.phi_obs = S->phi_obs;
-	smp.q = z;
+	smp.q = x;
 	smp.load_vals = stroke + fm.ntmd;
 	for (long k = k_first; k <= k_last && !rc; k++) {
 		const double t = t0 + (double)(k - k_first + 1) * dt;
-		affine(fm.rows, fm.nzp, fm.A, fm.b, z, out);
-		memcpy(z, out, sizeof(double) * (size_t)nz);
 		solver_place_axles(S, t);
+		if (nu)
+			get_road(S, x + nz + nu);
+		affine(fm.rows, fm.nxp, fm.A, fm.b, x, out);
+		memcpy(x, out, sizeof(double) * (size_t)nz);
+		memcpy(x + nz, x + nz + nu, sizeof(double) * (size_t)nu);
 		smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
 		memcpy(smp.val, y, sizeof smp.val);
 		smp.fc = y[VBIX_NPEAK];
 		rc = out_record(o, &smp, k, 0, err);
 	}
 	if (!rc)
-		put_z(S, z);
-	free(z), free(out);
+		put_z(S, x);
+	free(x), free(out);
 	map_free(&fm);
 	return rc;
 }

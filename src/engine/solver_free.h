@@ -5,8 +5,8 @@
 #include "solver_sys.h"
 
 /* Whether the n_free steps from S's state may be taken by the map: the
- * exact integrator, a smooth road, every axle off the span, and enough
- * steps to pay for building it. */
+ * exact integrator, every axle off the span, and enough steps to pay for
+ * building it. */
 int solver_free_applies(const sys *S, long n_free);
 
 /* Steps k_first..k_last of S, the first to t0 + dt and dt (s) apart, by
