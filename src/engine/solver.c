@@ -640,6 +640,19 @@ static int leave_span(sys *S)
 	return 1;
 }
 
+double solver_link_force(const sys *S, int e)
+{
+	const link *l = &S->lk[e];
+	if (l->dof < 0)
+		return l->load;
+	double w = 0.0, wd = 0.0;
+	if (l->on_beam) {
+		w = dot(S->n, l->g, S->q);
+		wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+	}
+	return l->load + l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
+}
+
 void solver_set_state(sys *S)
 {
 	lumped_forces(S, S->fl);
@@ -649,11 +662,7 @@ void solver_set_state(sys *S)
 		const link *l = &S->lk[e];
 		if (!l->on_beam)
 			continue;
-		double f = l->load;
-		if (l->dof >= 0) {
-			const double w = dot(S->n, l->g, S->q), wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
-			f += l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
-		}
+		const double f = solver_link_force(S, e);
 		for (int j = 0; j < S->n; j++)
 			S->F[j] += f * l->g[j];
 	}

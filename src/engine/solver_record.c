@@ -26,12 +26,7 @@ static double axle_force(const sys *S, int e)
 				f -= dot(S->nv, S->Mv[i], S->sa);
 		return f;
 	}
-	double w = 0.0, wd = 0.0;
-	if (l->on_beam) {
-		w = dot(S->n, l->g, S->q);
-		wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
-	}
-	return f + l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
+	return solver_link_force(S, e);
 }
 
 /* The moment and shear peak where an axle stands on their section: a

@@ -109,6 +109,11 @@ void solver_place_axles(sys *S, double t);
 /* One step of S to t (s), exact or Newmark as S was set up; 0 on success. */
 int solver_step(sys *S, double t);
 
+/* The force of link e on the beam or road under it, N (downward): its
+ * static load plus its spring and dashpot, P + k (s - w - r) + c (s' - w'
+ * - r') with w the beam under it (0 off the span); P for a bare force. */
+double solver_link_force(const sys *S, int e);
+
 /* Completes the state from q, q', s, s' (the links' forces F and fl, the
  * accelerations qa and sa, the bridge at x_obs): what a step leaves. */
 void solver_set_state(sys *S);
