@@ -108,9 +108,9 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 		memset(x, 0, sizeof(double) * (size_t)nxp);
 		if (i >= 0)
 			x[i] = 1.0;
-		if (i < nc) {
-			set_road(w, x + nz, nu);
-			put_z(w, x);
+		set_road(w, x + nz, nu);
+		put_z(w, x);
+		if (i < nc) { /* the sample reads the state only */
 			outputs(w, o, fm, t1, y);
 			for (int r = 0; r < ny; r++) {
 				if (i < 0)
@@ -119,8 +119,6 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 					C[r * nc + i] = y[r] - c[r];
 			}
 		}
-		set_road(w, x + nz, nu);
-		put_z(w, x);
 		set_road(w, x + nz + nu, nu);
 		if ((rc = solver_step(w, t1)) != 0)
 			break;
