@@ -1,7 +1,8 @@
 /* Small dense linear systems (the vehicle's statics, the coupled static
- * start, the solver's capacitance matrix). */
+ * start, the solver's capacitance matrix, the frequency response). */
 #include "dense.h"
 
+#include <complex.h>
 #include <math.h>
 
 int dense_solve(int n, int stride, double *a, double *b)
@@ -75,5 +76,42 @@ int dense_invert(int n, int stride, const double *a, double *inv, int istride)
 	for (int i = 0; i < n; i++)
 		for (int j = 0; j < n; j++)
 			inv[i * istride + j] = w[i][n + j];
+	return 0;
+}
+
+int dense_solve_complex(int n, double complex *a, double complex *b)
+{
+	for (int c = 0; c < n; c++) {
+		int piv = c;
+		for (int r = c + 1; r < n; r++)
+			if (cabs(a[r * n + c]) > cabs(a[piv * n + c]))
+				piv = r;
+		if (!(cabs(a[piv * n + c]) > 0))
+			return 1;
+		if (piv != c) {
+			for (int k = 0; k < n; k++) {
+				double complex t = a[c * n + k];
+				a[c * n + k] = a[piv * n + k];
+				a[piv * n + k] = t;
+			}
+			double complex t = b[c];
+			b[c] = b[piv];
+			b[piv] = t;
+		}
+		for (int r = c + 1; r < n; r++) {
+			double complex f = a[r * n + c] / a[c * n + c];
+			if (f == 0)
+				continue;
+			for (int k = c; k < n; k++)
+				a[r * n + k] -= f * a[c * n + k];
+			b[r] -= f * b[c];
+		}
+	}
+	for (int r = n - 1; r >= 0; r--) {
+		double complex s = b[r];
+		for (int k = r + 1; k < n; k++)
+			s -= a[r * n + k] * b[k];
+		b[r] = s / a[r * n + r];
+	}
 	return 0;
 }

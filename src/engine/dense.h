@@ -7,6 +7,10 @@
  * destroyed, x is left in b. 0 on success, 1 for a singular matrix. */
 int dense_solve(int n, int stride, double *a, double *b);
 
+/* dense_solve for a complex n x n system (rows n apart), as the frequency
+ * response solves it. */
+int dense_solve_complex(int n, double _Complex *a, double _Complex *b);
+
 /* The largest matrix dense_invert takes (the lumped DOFs: vehicle + TMDs). */
 #define DENSE_MAX 16
 

@@ -9,46 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GOLDEN_ITERATIONS 80
+#include "dense.h"
 
-/* Solves a x = b (n x n, row-major, destroyed; x left in b) by Gaussian
- * elimination with partial pivoting; 1 when singular. */
-static int complex_solve(int n, double complex *a, double complex *b)
-{
-	for (int c = 0; c < n; c++) {
-		int piv = c;
-		for (int r = c + 1; r < n; r++)
-			if (cabs(a[r * n + c]) > cabs(a[piv * n + c]))
-				piv = r;
-		if (!(cabs(a[piv * n + c]) > 0))
-			return 1;
-		if (piv != c) {
-			for (int k = 0; k < n; k++) {
-				double complex t = a[c * n + k];
-				a[c * n + k] = a[piv * n + k];
-				a[piv * n + k] = t;
-			}
-			double complex t = b[c];
-			b[c] = b[piv];
-			b[piv] = t;
-		}
-		for (int r = c + 1; r < n; r++) {
-			double complex f = a[r * n + c] / a[c * n + c];
-			if (f == 0)
-				continue;
-			for (int k = c; k < n; k++)
-				a[r * n + k] -= f * a[c * n + k];
-			b[r] -= f * b[c];
-		}
-	}
-	for (int r = n - 1; r >= 0; r--) {
-		double complex s = b[r];
-		for (int k = r + 1; k < n; k++)
-			s -= a[r * n + k] * b[k];
-		b[r] = s / a[r * n + r];
-	}
-	return 0;
-}
+#define GOLDEN_ITERATIONS 80
 
 static double shape(const vbix_model *m, int j, double x)
 {
@@ -118,7 +81,7 @@ static int receptance(const frf_points *P, double f, vbix_receptance *h, vbix_er
 			for (int c = 0; c < n; c++)
 				a[r * n + c] -= dyn * phi[r] * phi[c];
 	}
-	if (complex_solve(n, a, b))
+	if (dense_solve_complex(n, a, b))
 		return vbix_fail(err, VBIX_ENUMERIC, "singular at f = %g Hz (an undamped resonance: give "
 				 "bridge.zeta > 0 or another frequency)", f);
 	double complex hw = 0;
