@@ -102,39 +102,28 @@ static void set(vbix_params *p, const char *key, const char *value)
 	CHECK(vbix_param_set(p, key, value, &err) == VBIX_OK, "%s = %s: %s", key, value, err.msg);
 }
 
+/* the cases: a name and up to four parameter settings */
+static const struct {
+	const char *what;
+	const char *set[4][2];
+} cases[] = {
+	{"the paper's case, CDR 0.4", {{"crack.depth", "0.4"}}},
+	{"truck5, two TMDs", {{"vehicle.model", "truck5"}, {"tmd.count", "2"}, {"crack.depth", "0.3"}}},
+	{"half car, accelerating", {{"vehicle.model", "half_car"}, {"vehicle.a", "1.5"}}},
+	{"the paper's case on a class-C road", {{"road.class", "C"}, {"crack.depth", "0.3"}}},
+	{"truck5 on a class-D road", {{"vehicle.model", "truck5"}, {"road.class", "D"}, {"road.seed", "7"}}},
+	{"moving force, undamped beam, 20 s free phase",
+	 {{"vehicle.model", "force"}, {"bridge.zeta", "0"}, {"sim.t_free", "20"}}},
+};
+
 int main(void)
 {
-	vbix_params p;
-	vbix_params_default(&p);
-	set(&p, "crack.depth", "0.4");
-	compare(&p, "the paper's case, CDR 0.4");
-
-	vbix_params_default(&p);
-	set(&p, "vehicle.model", "truck5");
-	set(&p, "tmd.count", "2");
-	set(&p, "crack.depth", "0.3");
-	compare(&p, "truck5, two TMDs");
-
-	vbix_params_default(&p);
-	set(&p, "vehicle.model", "half_car");
-	set(&p, "vehicle.a", "1.5");
-	compare(&p, "half car, accelerating");
-
-	vbix_params_default(&p);
-	set(&p, "road.class", "C");
-	set(&p, "crack.depth", "0.3");
-	compare(&p, "the paper's case on a class-C road");
-
-	vbix_params_default(&p);
-	set(&p, "vehicle.model", "truck5");
-	set(&p, "road.class", "D");
-	set(&p, "road.seed", "7");
-	compare(&p, "truck5 on a class-D road");
-
-	vbix_params_default(&p);
-	set(&p, "vehicle.model", "force");
-	set(&p, "bridge.zeta", "0");
-	set(&p, "sim.t_free", "20");
-	compare(&p, "moving force, undamped beam, 20 s free phase");
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		vbix_params p;
+		vbix_params_default(&p);
+		for (int k = 0; k < 4 && cases[i].set[k][0]; k++)
+			set(&p, cases[i].set[k][0], cases[i].set[k][1]);
+		compare(&p, cases[i].what);
+	}
 	return check_summary(140);
 }
