@@ -52,11 +52,9 @@ static void expm_augmented(double zeta, double theta, double e[4][4])
 	}
 }
 
-void propagator_make(double omega, double zeta, double M, double h, propagator *p)
+/* The propagator over theta / omega s from e = exp(A theta). */
+static void from_expm(double omega, double M, double theta, const double e[4][4], propagator *p)
 {
-	double e[4][4];
-	const double theta = omega * h;
-	expm_augmented(zeta, theta, e);
 	const double g = 1.0 / (M * omega * omega); /* F -> G */
 	p->a11 = e[0][0];
 	p->a12 = e[0][1] / omega;
@@ -66,6 +64,22 @@ void propagator_make(double omega, double zeta, double M, double h, propagator *
 	p->a22 = e[1][1];
 	p->c0 = omega * (e[1][2] - e[1][3] / theta) * g;
 	p->c1 = omega * e[1][3] / theta * g;
+}
+
+void propagator_make(double omega, double zeta, double M, double h, propagator *p)
+{
+	double e[4][4];
+	expm_augmented(zeta, omega * h, e);
+	from_expm(omega, M, omega * h, e, p);
+}
+
+void propagator_make_pair(double omega, double zeta, double M, double h, propagator *p, propagator *half)
+{
+	double e[4][4], e2[4][4];
+	expm_augmented(zeta, 0.5 * omega * h, e);
+	from_expm(omega, M, 0.5 * omega * h, e, half);
+	matmul4(e, e, e2);
+	from_expm(omega, M, omega * h, e2, p);
 }
 
 #define NA (4 * PROPAGATOR_MAX_DOF)
@@ -122,8 +136,30 @@ static void expm(int n, double a[NA][NA], double e[NA][NA])
 	}
 }
 
-int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
-			  const propagator_block *out)
+/* The blocks of out from e, the exponential over the step of the
+ * augmented state (s, s', f, f1 - f0) with the last ramp_scale times f1 -
+ * f0 (below). */
+static void block_from_expm(int nb, int stride, const double e[NA][NA], double ramp_scale,
+			    const propagator_block *out)
+{
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < nb; j++) {
+			const int o = i * stride + j;
+			const double rs = ramp_scale * e[i][3 * nb + j], rv = ramp_scale * e[nb + i][3 * nb + j];
+			out->ss[o] = e[i][j];
+			out->sv[o] = e[i][nb + j];
+			out->vs[o] = e[nb + i][j];
+			out->vv[o] = e[nb + i][nb + j];
+			/* f(t) = f0 + (f1 - f0) t / h: the columns of f and of f1 - f0 */
+			out->g1s[o] = rs;
+			out->g0s[o] = e[i][2 * nb + j] - rs;
+			out->g1v[o] = rv;
+			out->g0v[o] = e[nb + i][2 * nb + j] - rv;
+		}
+}
+
+static int block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
+		      const propagator_block *out, const propagator_block *half)
 {
 	double mi[PROPAGATOR_MAX_DOF][PROPAGATOR_MAX_DOF];
 	if (nb < 1 || nb > PROPAGATOR_MAX_DOF || dense_invert(nb, stride, M, &mi[0][0], PROPAGATOR_MAX_DOF))
@@ -146,19 +182,34 @@ int propagator_block_make(int nb, int stride, const double *M, const double *K, 
 		}
 		a[2 * nb + i][3 * nb + i] = 1.0; /* d f / d(t/h) = f1 - f0 */
 	}
+	if (!half) {
+		expm(n, a, e);
+		block_from_expm(nb, stride, e, 1.0, out);
+		return 0;
+	}
+	/* half a step: exp(a / 2) is the half step's own exponential with its
+	 * ramp column scaled by 1/2 (in units of t / (h / 2) the ramp's
+	 * coefficient is 1, not 1/2: a diagonal similarity), and its square
+	 * the whole step's */
+	double e2[NA][NA];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			a[i][j] *= 0.5;
 	expm(n, a, e);
-	for (int i = 0; i < nb; i++)
-		for (int j = 0; j < nb; j++) {
-			const int o = i * stride + j;
-			out->ss[o] = e[i][j];
-			out->sv[o] = e[i][nb + j];
-			out->vs[o] = e[nb + i][j];
-			out->vv[o] = e[nb + i][nb + j];
-			/* f(t) = f0 + (f1 - f0) t / h: the columns of f and of f1 - f0 */
-			out->g1s[o] = e[i][3 * nb + j];
-			out->g0s[o] = e[i][2 * nb + j] - e[i][3 * nb + j];
-			out->g1v[o] = e[nb + i][3 * nb + j];
-			out->g0v[o] = e[nb + i][2 * nb + j] - e[nb + i][3 * nb + j];
-		}
+	block_from_expm(nb, stride, e, 2.0, half);
+	matmul(n, e, e, e2);
+	block_from_expm(nb, stride, e2, 1.0, out);
 	return 0;
+}
+
+int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
+			  const propagator_block *out)
+{
+	return block_make(nb, stride, M, K, C, h, out, NULL);
+}
+
+int propagator_block_make_pair(int nb, int stride, const double *M, const double *K, const double *C, double h,
+			       const propagator_block *out, const propagator_block *half)
+{
+	return block_make(nb, stride, M, K, C, h, out, half);
 }

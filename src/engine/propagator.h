@@ -17,6 +17,8 @@ typedef struct {
  * over h s, to rounding, for any omega h and any damping. */
 void propagator_make(double omega, double zeta, double M, double h, propagator *p);
 
+/* The same over h and over h / 2 (half), from one exponential. */
+void propagator_make_pair(double omega, double zeta, double M, double h, propagator *p, propagator *half);
 
 /* The largest block of lumped DOFs stepped together (the vehicle's). */
 #define PROPAGATOR_MAX_DOF 8
@@ -32,5 +34,9 @@ typedef struct {
 
 int propagator_block_make(int nb, int stride, const double *M, const double *K, const double *C, double h,
 			  const propagator_block *out);
+
+/* The same over h into out and over h / 2 into half, from one exponential. */
+int propagator_block_make_pair(int nb, int stride, const double *M, const double *K, const double *C, double h,
+			       const propagator_block *out, const propagator_block *half);
 
 #endif
