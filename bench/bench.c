@@ -65,7 +65,8 @@ static double time_passage(const vbix_params *p, int with_tmd, int reps, long *s
 	double t[1000];
 	if (vbix_model_new(p, &m, &err))
 		die(&err);
-	*steps = lround(vbix_model_kinematics(m)->t_total / vbix_model_dt(m));
+	long n_passage;
+	vbix_model_steps(m, &n_passage, steps);
 	for (int r = 0; r < reps; r++) {
 		const int inner = 20;
 		vbix_case_result res;
@@ -170,7 +171,14 @@ int main(int argc, char **argv)
 	vbix_model *m;
 	if (vbix_model_new(&p, &m, &err))
 		die(&err);
-	long steps = lround(vbix_model_kinematics(m)->t_total / vbix_model_dt(m));
+	long steps, n_passage;
+	vbix_model_steps(m, &n_passage, &steps);
+	char what[96];
+	if (steps > n_passage)
+		snprintf(what, sizeof what, "%ld + %ld steps of %.3g + %.3g s", n_passage, steps - n_passage,
+			 vbix_model_dt(m), vbix_model_dt_free(m));
+	else
+		snprintf(what, sizeof what, "%ld steps of %.3g s", steps, vbix_model_dt(m));
 	for (int with = 0; with < 2; with++) {
 		for (int r = 0; r < reps; r++) {
 			const int inner = 20;
@@ -182,9 +190,8 @@ int main(int argc, char **argv)
 			t[r] = (now() - t0) / inner;
 		}
 		double med = median(t, reps);
-		printf("passage, pakrashi %-7s (10 modes, %ld steps of %.3g s, %s): %7.3f ms, %6.1f "
-		       "ns/step\n",
-		       with ? "TMD" : "no TMD", steps, vbix_model_dt(m), variant[v], 1e3 * med, 1e9 * med / steps);
+		printf("passage, pakrashi %-7s (10 modes, %s, %s): %7.3f ms, %6.1f ns/step\n", with ? "TMD" : "no TMD",
+		       what, variant[v], 1e3 * med, 1e9 * med / steps);
 	}
 	vbix_model_free(m);
 	}

@@ -96,8 +96,9 @@ static int recompute(tui_app *a, const vbix_params *p, vbix_error *err)
 	if (vbix_model_new(p, &m, err))
 		return err->code;
 	a->build_ms = tui_now_ms() - t0;
-	const vbix_kinematics *k = vbix_model_kinematics(m);
-	double steps = k->t_total / vbix_model_dt(m);
+	long n_passage, n_total;
+	vbix_model_steps(m, &n_passage, &n_total);
+	double steps = (double)n_total;
 	int serial = a->serial + 1;
 	if (!tui_worker_running(&a->run.w) && a->model && steps > TUI_SYNC_STEPS) {
 		if (run_start(a, m, serial, err))

@@ -50,7 +50,9 @@ int tui_crossing_build(tui_crossing *c, const vbix_model *m, int nframes, int np
 	memset(c, 0, sizeof *c);
 	const vbix_params *p = vbix_model_params(m);
 	const vbix_kinematics *kin = vbix_model_kinematics(m);
-	double steps = kin->t_total / vbix_model_dt(m);
+	long n_passage, n_total;
+	vbix_model_steps(m, &n_passage, &n_total);
+	double steps = (double)n_total;
 	vbix_history_opts o = {.modal = 1, .every = steps > nframes ? (size_t)ceil(steps / nframes) : 1};
 	vbix_history h[2];
 	vbix_case_result res;

@@ -149,20 +149,43 @@ static void choose_dt_free(vbix_model *m)
 /* Exact stepping (docs/physics.md §7.6): the step follows what varies, not
  * the highest mode. LOAD_STEPS per period of the fastest load: the
  * vehicle's highest frequency, a TMD's, the road's n_max v, and the mode
- * shapes under a moving wheel (mode n passes at n v / 2L); SAMPLE_STEPS
- * per period of mode SAMPLE_MODE, so that the sampled peaks of the bridge's
- * response, whose modes fall off as 1/j under a moving load, are within
- * 0.1 % (tests/test_solver.c halves it), or of the highest mode that decays
- * by less than exp(-SAMPLE_DECAY) over the passage; MIN_STEPS_PASSAGE in
- * the passage. */
+ * shapes under a moving wheel (mode n passes at n v / 2L); and a sampling
+ * rate for the peaks, which are values at the samples: the bridge's
+ * response, whose modes fall off as 1/j under a moving load, carries modes
+ * up to SAMPLE_MODE at the 0.1 % level, or up to the highest mode that
+ * decays by less than exp(-SAMPLE_DECAY) over the passage. The passage
+ * samples PASSAGE_SAMPLE_STEPS per period of that mode: between samples
+ * its peaks are refined on the scheme's own trajectory at the middle of
+ * the steps around them (solver_record.c), which samples them as finely
+ * as twice the rate would, and 12 keeps the load under the wheel, linear
+ * over a step, within 0.1 % of the wheel's peaks. With the convective
+ * term the tyre's rate jumps where the wheel crosses a crack, and a jump
+ * is sampled to first order only: that passage keeps FREE_SAMPLE_STEPS.
+ * The free phase, whose ringing modes the map steps cheaply
+ * (solver_free.c), samples FREE_SAMPLE_STEPS per period
+ * (tests/test_solver.c halves both); MIN_STEPS_PASSAGE_EXACT in the
+ * passage. */
 #define LOAD_STEPS 32.0
-#define SAMPLE_STEPS 20.0
+#define PASSAGE_SAMPLE_STEPS 12.0
+#define FREE_SAMPLE_STEPS 20.0
+#define MIN_STEPS_PASSAGE_EXACT 400.0
 #define SAMPLE_MODE 5
 /* with the convective term the tyre feels v w', whose modes fall off one
  * power of j slower than w's: the vehicle's accelerations carry higher
  * modes */
 #define SAMPLE_MODE_CONVECTIVE 7
 #define SAMPLE_DECAY 8.0
+
+/* The frequency (Hz) whose period the samples must resolve (above). */
+static double sample_frequency(const vbix_model *m, double passage)
+{
+	const vbix_params *p = &m->p;
+	const int jmin = p->convective ? SAMPLE_MODE_CONVECTIVE : SAMPLE_MODE;
+	int js = m->n < jmin ? m->n : jmin;
+	while (js < m->n && p->zeta * m->mode[js].omega * passage < SAMPLE_DECAY)
+		js++;
+	return m->mode[js - 1].f_hz;
+}
 
 static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
 {
@@ -173,15 +196,19 @@ static double exact_dt(const vbix_model *m, double f_vehicle, double passage)
 		f_load = fmax(f_load, m->tmd[i].f_hz);
 	if (m->road)
 		f_load = fmax(f_load, p->road_n_max * v_max);
-	/* and any higher mode whose transient outlasts the passage (an undamped
-	 * or lightly damped beam rings in every mode) */
-	const int jmin = p->convective ? SAMPLE_MODE_CONVECTIVE : SAMPLE_MODE;
-	int js = m->n < jmin ? m->n : jmin;
-	while (js < m->n && p->zeta * m->mode[js].omega * passage < SAMPLE_DECAY)
-		js++;
-	const double f_sample = m->mode[js - 1].f_hz;
-	double dt = fmin(1.0 / (LOAD_STEPS * f_load), 1.0 / (SAMPLE_STEPS * f_sample));
-	return fmin(dt, passage / MIN_STEPS_PASSAGE);
+	const double per_period = p->convective ? FREE_SAMPLE_STEPS : PASSAGE_SAMPLE_STEPS;
+	double dt = fmin(1.0 / (LOAD_STEPS * f_load), 1.0 / (per_period * sample_frequency(m, passage)));
+	return fmin(dt, passage / MIN_STEPS_PASSAGE_EXACT);
+}
+
+/* The exact free phase's step: the passage's, or a whole number of
+ * steps in t_free with FREE_SAMPLE_STEPS per period of the sampled mode. */
+static void exact_dt_free(vbix_model *m, double passage)
+{
+	m->dt_free = m->dt;
+	const double dt = 1.0 / (FREE_SAMPLE_STEPS * sample_frequency(m, passage));
+	if (m->kin.t_free > 0 && dt < m->dt)
+		m->dt_free = m->kin.t_free / ceil(m->kin.t_free / dt * (1 - 1e-12));
 }
 
 static int choose_dt(vbix_model *m, vbix_error *err)
@@ -247,6 +274,8 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 	p->dt = m->dt;
 	if (!given && !exact)
 		choose_dt_free(m);
+	else if (!given)
+		exact_dt_free(m, passage);
 	else
 		m->dt_free = m->dt; /* the user's step throughout */
 	return VBIX_OK;
@@ -389,6 +418,17 @@ double vbix_model_static_deflection(const vbix_model *m)
 double vbix_model_dt(const vbix_model *m)
 {
 	return m->dt;
+}
+
+double vbix_model_dt_free(const vbix_model *m)
+{
+	return m->dt_free;
+}
+
+void vbix_model_steps(const vbix_model *m, long *n_passage, long *n_total)
+{
+	*n_passage = lround(m->kin.t_end / m->dt);
+	*n_total = *n_passage + lround(m->kin.t_free / m->dt_free);
 }
 
 const char *vbix_model_warning(const vbix_model *m)

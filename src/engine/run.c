@@ -25,7 +25,7 @@ int vbix_simulate_opts(const vbix_model *m, int with_tmd, vbix_case_result *res,
 size_t vbix_history_bytes(const vbix_model *m, int with_tmd, size_t every)
 {
 	long n_pass, n_total;
-	solver_steps(m, &n_pass, &n_total);
+	vbix_model_steps(m, &n_pass, &n_total);
 	return out_bytes(out_rows(n_total, every),
 			 OUT_NCOLS(with_tmd ? vbix_model_ntmd(m) : 0, vbix_model_nmodes(m),
 				   vbix_model_axles(m, NULL, NULL)));

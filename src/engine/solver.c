@@ -68,7 +68,9 @@ static int lumped_exact(sys *S, double dt)
 		nb = b == 0 && S->nv ? S->nv : 1;
 		const propagator_block out = {&S->Lss[b][b], &S->Lsv[b][b], &S->Lvs[b][b], &S->Lvv[b][b],
 					      &S->L0s[b][b], &S->L1s[b][b], &S->L0v[b][b], &S->L1v[b][b]};
-		if (propagator_block_make(nb, MAXS, &Mt[b][b], &S->Kt[b][b], &S->Ct[b][b], dt, &out))
+		const propagator_block half = {&S->hLss[b][b], &S->hLsv[b][b], &S->hLvs[b][b], &S->hLvv[b][b],
+					       &S->hL0s[b][b], &S->hL1s[b][b], &S->hL0v[b][b], &S->hL1v[b][b]};
+		if (propagator_block_make_pair(nb, MAXS, &Mt[b][b], &S->Kt[b][b], &S->Ct[b][b], dt, &out, &half))
 			return 1;
 	}
 	return 0;
@@ -100,12 +102,14 @@ static int setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_erro
 	S->exact = m->p.integrator == VBIX_INTEGRATOR_EXACT;
 	if (S->exact)
 		for (int j = 0; j < S->n; j++) {
-			propagator pr;
-			propagator_make(m->mode[j].omega, m->p.zeta, S->Mq[j], dt, &pr);
+			propagator pr, ph;
+			propagator_make_pair(m->mode[j].omega, m->p.zeta, S->Mq[j], dt, &pr, &ph);
 			S->pa11[j] = pr.a11, S->pa12[j] = pr.a12, S->pb0[j] = pr.b0;
 			S->pa21[j] = pr.a21, S->pa22[j] = pr.a22, S->pc0[j] = pr.c0;
 			S->Dinv[j] = pr.b1;
 			S->alpha[j] = pr.c1 / pr.b1;
+			S->hpa11[j] = ph.a11, S->hpa12[j] = ph.a12, S->hpb0[j] = ph.b0, S->hpb1[j] = ph.b1;
+			S->hpa21[j] = ph.a21, S->hpa22[j] = ph.a22, S->hpc0[j] = ph.c0, S->hpc1[j] = ph.c1;
 		}
 	modes_sample(m->md, m->p.x_obs, S->phi_obs, NULL);
 
@@ -696,17 +700,11 @@ static int restep(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_err
 	return rc;
 }
 
-void solver_steps(const vbix_model *m, long *n_pass, long *n_total)
-{
-	*n_pass = lround(m->kin.t_end / m->dt);
-	*n_total = *n_pass + lround(m->kin.t_free / m->dt_free);
-}
-
 int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_history *hist,
 	       const vbix_history_opts *opts, vbix_error *err)
 {
 	long n_pass, n_total;
-	solver_steps(m, &n_pass, &n_total);
+	vbix_model_steps(m, &n_pass, &n_total);
 	if (hist)
 		memset(hist, 0, sizeof *hist); /* so that it can be released on any failure */
 	out_state *o = malloc(sizeof *o);
@@ -716,6 +714,8 @@ int solver_run(const vbix_model *m, int with_tmd, vbix_case_result *res, vbix_hi
 		rc = out_open(o, res, hist, opts, m, with_tmd ? m->ntmd : 0, m->n, n_total, err);
 	if (!rc)
 		rc = setup(S, m, with_tmd, m->dt, err);
+	if (!rc)
+		solver_record_mids(S, o);
 	double amin[VEHICLE_MAX_AXLES];
 	for (int a = 0; a < VEHICLE_MAX_AXLES; a++)
 		amin[a] = INFINITY;

@@ -8,9 +8,6 @@
 #include "model_internal.h"
 #include "vbix.h"
 
-/* Steps in the passage and in the whole run (passage and free phase). */
-void solver_steps(const vbix_model *m, long *n_pass, long *n_total);
-
 /* Integrates one case (with or without the model's TMDs) over the passage
  * and the free phase; fills res and, if hist is not NULL, the history
  * (opts may be NULL); on failure hist is released. */

@@ -118,9 +118,7 @@ void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_pass
 	if (in_passage && s->naxle_force > 0) {
 		/* the axles' static loads where they stand: the moment's DAF */
 		const loads_forces A = {s->naxle_force, s->force_x, s->axle_static, s->force_g};
-		double ms = fabs(loads_static_moment(ld->L, &A, ld->xs[0]));
-		if (ms > res->static_moment)
-			res->static_moment = ms;
+		out_static_moment(o, &A);
 	}
 	vbix_envelope *e = o->env;
 	if (!e)
@@ -137,6 +135,13 @@ void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_pass
 		if (V < e->v_min[i])
 			e->v_min[i] = V;
 	}
+}
+
+void out_static_moment(out_state *o, const loads_forces *A)
+{
+	const double ms = fabs(loads_static_moment(o->ld.L, A, o->ld.xs[0]));
+	if (ms > o->res->static_moment)
+		o->res->static_moment = ms;
 }
 
 void out_loads(out_state *o, out_sample *s, int in_passage)

@@ -43,7 +43,7 @@ typedef struct {
 	const double *load_vals;      /* the load effects known already (out_load_values), or NULL */
 } out_sample;
 
-typedef struct {
+typedef struct out_state {
 	vbix_case_result *res;
 	vbix_history *hist; /* NULL: peaks only */
 	size_t every;
@@ -57,8 +57,18 @@ typedef struct {
 	 * the older */
 	double back[2][VBIX_NPEAK];
 	double back_t;  /* s, time of the last sample */
+	double back_h;  /* s, the step before it */
 	int back_phase; /* its in_passage */
 	long nback;     /* samples seen */
+	/* the solver's samples at the middle of a step (NULL: none): mid(ctx,
+	 * o, k, t, v) puts |value| of each peak quantity at the middle t (s)
+	 * of the step from sample k - 1 to sample k into v, for k the last
+	 * sample or the one before; 0 on success. mid_k[i], mid_v[i]: the last two it
+	 * gave (k & 1 = i), 0 none */
+	int (*mid)(void *ctx, const struct out_state *o, long k, double t, double *v);
+	void *mid_ctx;
+	long mid_k[2];
+	double mid_v[2][VBIX_NPEAK];
 	vbix_envelope *env;           /* the envelope being filled, or NULL */
 	int modal;                    /* mode columns hold q_j (vbix_history_opts.modal) */
 	loads ld;                     /* kept last: out_open clears only what is before it */
@@ -97,6 +107,10 @@ void out_load_values(const out_state *o, const out_sample *s, double *vals);
  * after its computation. */
 void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_passage);
 
+/* Takes the static moment at sim.x_obs of the axles' static loads A (the
+ * moment's DAF, N m). */
+void out_static_moment(out_state *o, const loads_forces *A);
+
 /* The load effects at section c (0: sim.x_obs, then the cracks) of the
  * loads F with dq (loads_correction) at time t (s) between samples: the
  * passage's moment and shear peaks, or the crack's moment. */
@@ -109,29 +123,84 @@ int out_nonfinite(const out_sample *s, long k, vbix_error *err);
 /* Keeps or streams the history row of s. */
 int out_history_row(out_state *o, const out_sample *s, vbix_error *err);
 
+/* The top (vertex) of the parabola through (-h1, a), (0, b), (h2, c) with
+ * b >= a, c and b > a or c: *top and its time *dt from the middle point. */
+static inline void out_vertex(double a, double b, double c, double h1, double h2, double *top, double *dt)
+{
+	const double g = ((a - b) / h1 + (c - b) / h2) / (h1 + h2), be = (c - b) / h2 - g * h2;
+	*dt = -be / (2 * g);
+	*top = b - be * be / (4 * g);
+}
+
+/* |values| at the middle of step k from the solver (o->mid), kept so that
+ * the two candidates around one step ask once; NULL if it has none. */
+static inline const double *out_mid(out_state *o, long k, double t)
+{
+	double *v = o->mid_v[k & 1];
+	if (o->mid_k[k & 1] == k)
+		return v;
+	if (o->mid(o->mid_ctx, o, k, t, v))
+		return NULL;
+	o->mid_k[k & 1] = k;
+	return v;
+}
+
 /* Between samples the peak of a smooth quantity is higher than the samples
- * around it: when the last sample is a local maximum of |value| within 1 %
- * of its phase's peak, the vertex of the parabola through it and its two
- * neighbours (equal steps) updates that peak. Not the moment and shear of
- * the passage, whose peaks are kinks and jumps under a moving load (the
- * solver evaluates them where an axle crosses the section). */
+ * around it: when the last sample is a local maximum of |value| near its
+ * phase's peak, the vertex of a parabola through it and its neighbours
+ * updates that peak. In the passage, where the solver gives the middle of
+ * the steps (o->mid), the neighbours are those middles, or the parabola
+ * moves to whichever of them is higher (five points at half the step);
+ * elsewhere they are the samples before and after. Not the moment and
+ * shear of the passage, whose peaks are kinks and jumps under a moving
+ * load (the solver evaluates them where an axle crosses the section). */
+#define OUT_NEAR_SAMPLES 0.99 /* of the phase's peak, the samples' parabola */
+#define OUT_NEAR_MIDS 0.9     /* and with the middles: half of a step may lose more */
 static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 {
 	vbix_case_result *res = o->res;
 	double *back0 = o->back[o->nback & 1], *back1 = o->back[!(o->nback & 1)];
+	const double h2 = s->t - o->back_t;
 	if (o->nback >= 2) {
 		const int ph = o->back_phase;
+		int mids = o->mid && ph && in_passage && in_passage != 3 && fabs(h2 - o->back_h) <= 1e-9 * h2;
+		const double near = mids ? OUT_NEAR_MIDS : OUT_NEAR_SAMPLES;
 		const double *pk = ph ? res->passage.v : res->free.v;
+		const double *m0 = NULL, *m1 = NULL;
 		for (int i = 0; i < VBIX_NPEAK; i++) {
 			const double b = back1[i];
-			if (!(b >= 0.99 * pk[i]))
+			if (!(b >= near * pk[i]))
 				continue;
 			const double a = back0[i], c = fabs(s->val[i]);
-			if (!(b >= a && b >= c && 2 * b - a - c > 0) || (ph == 1 && (i == VBIX_MOMENT || i == VBIX_SHEAR)))
+			if (!(b >= a && b >= c) || (ph == 1 && (i == VBIX_MOMENT || i == VBIX_SHEAR)))
 				continue;
-			const double den = 2 * b - a - c;
-			const double top = b + (a - c) * (a - c) / (8 * den);
-			const double when = o->back_t + 0.5 * (a - c) / den * (s->t - o->back_t);
+			double top, when;
+			if (mids && !m0) {
+				m0 = out_mid(o, o->nback - 1, o->back_t - 0.5 * h2);
+				m1 = m0 ? out_mid(o, o->nback, o->back_t + 0.5 * h2) : NULL;
+				if (!m1)
+					mids = 0;
+			}
+			if (mids) {
+				/* a, m0, b, m1, c at half steps: the parabola at the highest middle one */
+				const double hh = 0.5 * h2, u = m0[i], w = m1[i];
+				double at;
+				if (u > b && u >= w)
+					out_vertex(a, u, b, hh, hh, &top, &at), at -= hh;
+				else if (w > b)
+					out_vertex(b, w, c, hh, hh, &top, &at), at += hh;
+				else if (b > u || b > w)
+					out_vertex(u, b, w, hh, hh, &top, &at);
+				else
+					continue;
+				when = o->back_t + at;
+			} else {
+				if (!(b > a || b > c))
+					continue;
+				double at;
+				out_vertex(a, b, c, o->back_h, h2, &top, &at);
+				when = o->back_t + at;
+			}
 			if (ph && top > res->passage.v[i])
 				res->passage.v[i] = top, o->peak_t[0][i] = when;
 			if (ph != 1 && top > res->free.v[i])
@@ -141,6 +210,7 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 	/* the oldest row becomes the newest */
 	for (int i = 0; i < VBIX_NPEAK; i++)
 		back0[i] = fabs(s->val[i]);
+	o->back_h = h2;
 	o->back_t = s->t;
 	o->back_phase = in_passage;
 	o->nback++;

@@ -7,6 +7,15 @@
 #include "solver_out.h"
 #include "solver_sys.h"
 
+/* Copies of a few doubles, every step: GCC would turn the loops into
+ * memcpy calls that cost more than the copies (callgrind: 150 000
+ * instructions a passage). */
+#if defined(__GNUC__) && !defined(__clang__)
+#define INLINE_COPIES __attribute__((optimize("no-tree-loop-distribute-patterns")))
+#else
+#define INLINE_COPIES
+#endif
+
 /* The contact force of axle e on the road or beam, N. One axle: the
  * vehicle's weight less its inertia forces, F_c = P - sum_ij M_ij a_j
  * (equilibrium of the vehicle, exact at every step). Several: the tyre's
@@ -54,7 +63,7 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 			double q[VBIX_MAX_MODES];
 			for (int j = 0; j < n; j++)
 				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
-			double fx[MAXL], ff[MAXL], gb[MAXL][VBIX_MAX_MODES];
+			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][VBIX_MAX_MODES];
 			const double *fg[MAXL];
 			int nf = 0, self = -1;
 			for (int a = 0; a < S->nax; a++) {
@@ -65,9 +74,14 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 					self = nf;
 				fx[nf] = a == e ? xs : xa;
 				ff[nf] = S->prev_fa[a] + th * (fa[a] - S->prev_fa[a]);
+				fs[nf] = S->lk[a].load;
 				modes_sample(S->m->md, fx[nf], gb[nf], NULL);
 				fg[nf] = gb[nf];
 				nf++;
+			}
+			if (c == 0) { /* the static moment's peak: an axle on the section */
+				const loads_forces A = {nf, fx, fs, fg};
+				out_static_moment(o, &A);
 			}
 			for (int i = 0; i < S->ntmd; i++) {
 				fx[nf] = S->m->tmd[i].x;
@@ -87,7 +101,7 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 }
 
 /* Keeps what cross_sections needs of this sample. */
-static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
+INLINE_COPIES static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
 {
 	for (int j = 0; j < S->n; j++)
 		S->prev_q[j] = S->q[j], S->prev_qd[j] = S->qd[j];
@@ -152,6 +166,108 @@ void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, doub
 	smp->load_vals = NULL;
 }
 
+void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, solver_sample_buf *b, double *lv)
+{
+	double amin[VEHICLE_MAX_AXLES];
+	for (int a = 0; a < VEHICLE_MAX_AXLES; a++)
+		amin[a] = INFINITY;
+	solver_sample(S, t, smp, b, amin);
+	if (!o->with_loads)
+		return;
+	out_load_values(o, smp, lv);
+	smp->val[VBIX_MOMENT] = lv[0], smp->val[VBIX_SHEAR] = lv[1];
+}
+
+/* Keeps the state of sample k at t (s), for the middle of the steps after
+ * it (mid_sample). */
+INLINE_COPIES static void keep_state(sys *S, long k, double t)
+{
+	const int n = S->n, ns = S->ns;
+	S->nkeep = k;
+	typeof(S->keep[0]) *z = &S->keep[k & 1];
+	z->t = t;
+	for (int j = 0; j < n; j++)
+		z->q[j] = S->q[j], z->qd[j] = S->qd[j], z->F[j] = S->F[j];
+	for (int i = 0; i < ns; i++)
+		z->s[i] = S->s[i], z->sd[i] = S->sd[i], z->fl[i] = S->fl[i];
+}
+
+/* The middle of the step from sample k - 1 to sample k of the passage on
+ * the exact scheme's own trajectory (docs/physics.md §7.6): over half a
+ * step from the state at k - 1 under the step's load, linear from its
+ * value at k - 1 to the mean of both ends, with no solve; there the
+ * sample is taken as at a step (the links' forces and the accelerations
+ * from the state, the axles where they are then) and |value| of each peak
+ * quantity goes into v. k is the last sample (S's state, S->nkeep + 1) or
+ * the one before, t (s) the middle; S is left as it was. */
+static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v)
+{
+	sys *S = ctx;
+	const int n = S->n, ns = S->ns, nax = S->nax;
+	const long last = S->nkeep + 1;
+	if (k < 1 || (k != last && k != last - 1))
+		return 1;
+	typeof(S->keep[0]) *z0 = &S->keep[(k - 1) & 1], *z1 = k == last ? NULL : &S->keep[k & 1];
+	const double *F1 = z1 ? z1->F : S->F, *fl1 = z1 ? z1->fl : S->fl;
+	/* what the sample changes in S */
+	double q[NP], qd[NP], qa[NP], F[NP], s[MAXS], sd[MAXS], sa[MAXS], fl[MAXS], obs[3], wt[VBIX_MAX_TMDS];
+	double g[VEHICLE_MAX_AXLES][NP], h[VEHICLE_MAX_AXLES][NP];
+	link lk[VEHICLE_MAX_AXLES];
+	const double x_ref = S->x_ref, v_ref = S->v_ref;
+	memcpy(q, S->q, sizeof(double) * n), memcpy(qd, S->qd, sizeof(double) * n);
+	memcpy(qa, S->qa, sizeof(double) * n), memcpy(F, S->F, sizeof(double) * n);
+	memcpy(s, S->s, sizeof(double) * ns), memcpy(sd, S->sd, sizeof(double) * ns);
+	memcpy(sa, S->sa, sizeof(double) * ns), memcpy(fl, S->fl, sizeof(double) * ns);
+	memcpy(obs, S->obs, sizeof obs), memcpy(wt, S->wt, sizeof(double) * S->ntmd);
+	memcpy(lk, S->lk, sizeof(link) * nax);
+	for (int e = 0; e < nax; e++)
+		memcpy(g[e], S->lk[e].g, sizeof(double) * n), memcpy(h[e], S->lk[e].h, sizeof(double) * n);
+
+	for (int j = 0; j < n; j++) {
+		const double Fm = 0.5 * (z0->F[j] + F1[j]);
+		S->q[j] = S->hpa11[j] * z0->q[j] + S->hpa12[j] * z0->qd[j] + S->hpb0[j] * z0->F[j] + S->hpb1[j] * Fm;
+		S->qd[j] = S->hpa21[j] * z0->q[j] + S->hpa22[j] * z0->qd[j] + S->hpc0[j] * z0->F[j] + S->hpc1[j] * Fm;
+	}
+	for (int i = 0; i < ns; i++) {
+		double a = 0.0, b = 0.0;
+		for (int j = 0; j < ns; j++) {
+			const double fm = 0.5 * (z0->fl[j] + fl1[j]);
+			a += S->hLss[i][j] * z0->s[j] + S->hLsv[i][j] * z0->sd[j] + S->hL0s[i][j] * z0->fl[j] +
+			     S->hL1s[i][j] * fm;
+			b += S->hLvs[i][j] * z0->s[j] + S->hLvv[i][j] * z0->sd[j] + S->hL0v[i][j] * z0->fl[j] +
+			     S->hL1v[i][j] * fm;
+		}
+		S->s[i] = a, S->sd[i] = b;
+	}
+	solver_place_axles(S, t);
+	solver_set_state(S);
+	out_sample smp;
+	solver_sample_buf b;
+	double lv[OUT_MAXLOADS];
+	solver_sample_loads(S, o, t, &smp, &b, lv);
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		v[i] = fabs(smp.val[i]);
+
+	memcpy(S->q, q, sizeof(double) * n), memcpy(S->qd, qd, sizeof(double) * n);
+	memcpy(S->qa, qa, sizeof(double) * n), memcpy(S->F, F, sizeof(double) * n);
+	memcpy(S->s, s, sizeof(double) * ns), memcpy(S->sd, sd, sizeof(double) * ns);
+	memcpy(S->sa, sa, sizeof(double) * ns), memcpy(S->fl, fl, sizeof(double) * ns);
+	memcpy(S->obs, obs, sizeof obs), memcpy(S->wt, wt, sizeof(double) * S->ntmd);
+	memcpy(S->lk, lk, sizeof(link) * nax);
+	for (int e = 0; e < nax; e++)
+		memcpy(S->lk[e].g, g[e], sizeof(double) * n), memcpy(S->lk[e].h, h[e], sizeof(double) * n);
+	S->x_ref = x_ref, S->v_ref = v_ref;
+	return 0;
+}
+
+void solver_record_mids(sys *S, out_state *o)
+{
+	if (!S->exact)
+		return;
+	o->mid = mid_sample;
+	o->mid_ctx = S;
+}
+
 int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err)
 {
 	out_sample smp;
@@ -161,7 +277,10 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 	if (in_passage && S->have_prev && o->with_loads)
 		cross_sections(S, o, t, b.fa, ftmd);
 	keep_sample(S, t, b.fa, ftmd);
-	return out_record(o, &smp, k, in_passage, err);
+	const int rc = out_record(o, &smp, k, in_passage, err);
+	if (in_passage && in_passage != 3 && S->exact)
+		keep_state(S, k, t);
+	return rc;
 }
 
 /* Each axle's minimum contact force over the run (its static load if it

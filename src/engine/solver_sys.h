@@ -85,6 +85,17 @@ typedef struct {
 	/* state */
 	double q[NP], qd[NP], qa[NP];
 	double s[MAXS], sd[MAXS], sa[MAXS];
+	/* the scheme's own trajectory between passage samples (exact stepping,
+	 * solver_record.c, mid_sample): each mode's and the lumped blocks'
+	 * propagators over dt / 2, and the states at the two samples before
+	 * the last (keep[nkeep & 1] the older) */
+	double hpa11[NP], hpa12[NP], hpb0[NP], hpb1[NP], hpa21[NP], hpa22[NP], hpc0[NP], hpc1[NP];
+	double hLss[MAXS][MAXS], hLsv[MAXS][MAXS], hL0s[MAXS][MAXS], hL1s[MAXS][MAXS];
+	double hLvs[MAXS][MAXS], hLvv[MAXS][MAXS], hL0v[MAXS][MAXS], hL1v[MAXS][MAXS];
+	struct {
+		double t, q[NP], qd[NP], F[NP], s[MAXS], sd[MAXS], fl[MAXS];
+	} keep[2];
+	long nkeep;
 } sys;
 
 /* A reduction the compiler may vectorise (-fopenmp-simd): strict IEEE
@@ -129,9 +140,19 @@ typedef struct {
  * beam, the strokes; amin[] takes the axles' contact forces on the span. */
 void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, double *amin);
 
+/* The same, away from the run's reductions (the axles' minima untouched),
+ * with the load effects of o into lv (out_load_values' layout) and the
+ * moment and shear at sim.x_obs into smp's values when o has them. */
+void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, solver_sample_buf *b, double *lv);
+
 /* Hands the state after step k at t (s) to the outputs o (in_passage as
  * out_record); amin[] tracks each axle's smallest contact force (N). */
 int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err);
+
+/* Lets the outputs o refine the passage's peaks on the exact scheme's
+ * trajectory between samples (out_refine): the middle of a step from the
+ * states S keeps at the samples (nothing for Newmark). */
+void solver_record_mids(sys *S, out_state *o);
 
 /* Each axle's minimum contact force into res from amin (N). */
 void solver_axle_minima(const vbix_model *m, const double *amin, vbix_case_result *res);

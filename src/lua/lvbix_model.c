@@ -28,8 +28,9 @@ vbl_model *vbl_check_model(lua_State *L, int idx)
 /* Integration steps of one case of m. */
 static double case_steps(const vbix_model *m)
 {
-	double dt = vbix_model_dt(m), t = vbix_model_kinematics(m)->t_total;
-	return dt > 0 && isfinite(t) ? t / dt + 1.0 : 1.0;
+	long n_passage, n_total;
+	vbix_model_steps(m, &n_passage, &n_total);
+	return n_total > 0 ? (double)n_total + 1.0 : 1.0;
 }
 
 /* Builds the engine model of lm->p (replacing the old one on success). */

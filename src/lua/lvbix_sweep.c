@@ -278,7 +278,9 @@ int vbl_sweep(lua_State *L)
 	for (int a = 0; a < s->naxes; a++)
 		points *= s->axes[a].n;
 	const vbix_model *m = lm->m;
-	double steps = vbix_model_dt(m) > 0 ? vbix_model_kinematics(m)->t_total / vbix_model_dt(m) + 1 : 1;
+	long n_passage, n_total;
+	vbix_model_steps(m, &n_passage, &n_total);
+	double steps = n_total > 0 ? (double)n_total + 1 : 1;
 	sandbox_charge(L, points * steps * (1 + (vbix_model_ntmd(m) > 0)), "sweep");
 
 	size_t nrows = 0;

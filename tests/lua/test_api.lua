@@ -119,9 +119,11 @@ for _, q in ipairs{"bridge_disp", "bridge_acc", "body_acc", "wheel_vel"} do
 	close(r.control_pct.overall[q], 100 * (no[q] - with[q]) / no[q], 1e-9, "control_pct." .. q)
 	local hist, peak = r.history.no_tmd[q], 0
 	for i = 1, #hist do peak = math.max(peak, math.abs(hist[i])) end
-	-- the peak is the largest sample, or the vertex of the parabola through
-	-- it and its neighbours, just above
-	check(no[q] >= peak * (1 - 1e-12) and no[q] <= peak * (1 + 1e-3),
+	-- the peak is the largest sample, or the top between samples that the
+	-- engine refines (on the middles of the steps around it), a little
+	-- above: within 1 - cos(pi / 12) = 3.4 % at 12 samples per period of
+	-- mode 5, much less for these smooth peaks
+	check(no[q] >= peak * (1 - 1e-12) and no[q] <= peak * (1 + 1e-2),
 	      ("history peak of %s: %.12g, largest sample %.12g"):format(q, no[q], peak))
 end
 close(r.daf, r.cases.no_tmd.passage.bridge_disp / r.static_deflection, 1e-12, "daf")

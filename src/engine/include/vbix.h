@@ -330,8 +330,14 @@ int vbix_model_axles(const vbix_model *m, double *load, double *d);
  * P L^3 / (48 E I), m. */
 double vbix_model_static_deflection(const vbix_model *m);
 
-/* Time step used by the integrator, s (resolved from sim.dt). */
+/* Time step used by the integrator, s (resolved from sim.dt): the
+ * passage's, and the free phase's (the same, or smaller). */
 double vbix_model_dt(const vbix_model *m);
+double vbix_model_dt_free(const vbix_model *m);
+
+/* The number of steps of a run: the passage's and in all (passage and
+ * free phase). */
+void vbix_model_steps(const vbix_model *m, long *n_passage, long *n_total);
 
 /* Non-fatal remarks found while building (e.g. a dt that under-resolves the
  * highest mode); empty string if none. */
