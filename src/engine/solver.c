@@ -73,6 +73,16 @@ static int lumped_exact(sys *S, double dt)
 		if (propagator_block_make_pair(nb, MAXS, &Mt[b][b], &S->Kt[b][b], &S->Ct[b][b], dt, &out, &half))
 			return 1;
 	}
+	for (int j = 0; j < S->ns; j++)
+		for (int i = 0; i < S->ns; i++) {
+			S->LaT[j][i] = S->Lss[i][j], S->LaT[MAXS + j][i] = S->Lsv[i][j];
+			S->LaT[2 * MAXS + j][i] = S->L0s[i][j];
+			S->LaT[j][MAXS + i] = S->Lvs[i][j], S->LaT[MAXS + j][MAXS + i] = S->Lvv[i][j];
+			S->LaT[2 * MAXS + j][MAXS + i] = S->L0v[i][j];
+			S->L1T[j][i] = S->L1s[i][j], S->L1T[j][MAXS + i] = S->L1v[i][j];
+			S->RT[j][i] = S->Ct[i][j], S->RT[MAXS + j][i] = S->Kt[i][j];
+			S->MinvT[j][i] = S->Minv[i][j];
+		}
 	return 0;
 }
 
@@ -282,6 +292,95 @@ static void vehicle_inertia(const sys *S, double *Rs)
 		Rs[i] = dot(S->nv, S->Mv[i], u);
 }
 
+/* The exact step's lumped products, four rows at a time in ng groups
+ * (rows beyond ns come out zero), column by column over the ns DOFs; the
+ * group count is fixed at compile time so that the sums stay in registers.
+ * sig = Lss s + Lsv s' + L0s f0, sigv = Lvs s + Lvv s' + L0v f0. */
+static inline __attribute__((always_inline)) void lumped_known_g(const sys *S, double *sig, double *sigv,
+								  const int ns, const int ng)
+{
+	v4 a[4] = {{0.0}}, b[4] = {{0.0}};
+	for (int j = 0; j < ns; j++) {
+		const double *c0 = S->LaT[j], *c1 = S->LaT[MAXS + j], *c2 = S->LaT[2 * MAXS + j];
+		const v4 sj = (v4){0.0} + S->s[j], vj = (v4){0.0} + S->sd[j], fj = (v4){0.0} + S->fl[j];
+		for (int g = 0; g < ng; g++) {
+			const int o = 4 * g, p = MAXS + 4 * g;
+			a[g] += *(const v4u *)(c0 + o) * sj + *(const v4u *)(c1 + o) * vj + *(const v4u *)(c2 + o) * fj;
+			b[g] += *(const v4u *)(c0 + p) * sj + *(const v4u *)(c1 + p) * vj + *(const v4u *)(c2 + p) * fj;
+		}
+	}
+	for (int g = 0; g < ng; g++)
+		*(v4u *)(sig + 4 * g) = a[g], *(v4u *)(sigv + 4 * g) = b[g];
+}
+
+/* s1 = sig + L1s f, s1' = sigv + L1v f */
+static inline __attribute__((always_inline)) void lumped_l1_g(const sys *S, const double *f, const double *sig,
+							       const double *sigv, double *s1, double *v1, const int ns,
+							       const int ng)
+{
+	v4 a[4], b[4];
+	for (int g = 0; g < ng; g++)
+		a[g] = *(const v4u *)(sig + 4 * g), b[g] = *(const v4u *)(sigv + 4 * g);
+	for (int j = 0; j < ns; j++) {
+		const v4 fj = (v4){0.0} + f[j];
+		for (int g = 0; g < ng; g++)
+			a[g] += *(const v4u *)(S->L1T[j] + 4 * g) * fj, b[g] += *(const v4u *)(S->L1T[j] + MAXS + 4 * g) * fj;
+	}
+	for (int g = 0; g < ng; g++)
+		*(v4u *)(s1 + 4 * g) = a[g], *(v4u *)(v1 + 4 * g) = b[g];
+}
+
+/* S's s'' = M^-1 r with r = f - Ct s' - Kt s */
+static inline __attribute__((always_inline)) void lumped_accel_g(sys *S, const double *f, const int ns, const int ng)
+{
+	v4 a[4], r[MAXS / 4];
+	for (int g = 0; g < ng; g++)
+		a[g] = *(const v4u *)(f + 4 * g);
+	for (int j = 0; j < ns; j++) {
+		const v4 vj = (v4){0.0} + S->sd[j], sj = (v4){0.0} + S->s[j];
+		for (int g = 0; g < ng; g++)
+			a[g] -= *(const v4u *)(S->RT[j] + 4 * g) * vj + *(const v4u *)(S->RT[MAXS + j] + 4 * g) * sj;
+	}
+	for (int g = 0; g < ng; g++)
+		r[g] = a[g], a[g] = (v4){0.0};
+	for (int j = 0; j < ns; j++) {
+		const v4 rj = (v4){0.0} + r[j / 4][j % 4];
+		for (int g = 0; g < ng; g++)
+			a[g] += *(const v4u *)(S->MinvT[j] + 4 * g) * rj;
+	}
+	for (int g = 0; g < ng; g++)
+		*(v4u *)(S->sa + 4 * g) = a[g];
+}
+
+enum { LUMPED_KNOWN, LUMPED_L1, LUMPED_ACCEL };
+
+/* One of the three (ph) with the group count as a constant: ns <= MAXS
+ * DOFs make 1..4 groups. */
+static inline __attribute__((always_inline)) void lumped(sys *S, const int ph, const double *f, const double *sig,
+							 const double *sigv, double *o1, double *o2, const int ns)
+{
+#define LUMPED_G(ng)                                                                                                   \
+	(ph == LUMPED_KNOWN ? lumped_known_g(S, o1, o2, ns, ng)                                                        \
+	 : ph == LUMPED_L1  ? lumped_l1_g(S, f, sig, sigv, o1, o2, ns, ng)                                             \
+			    : lumped_accel_g(S, f, ns, ng))
+	switch ((ns + 3) / 4) {
+	case 0:
+	case 1:
+		LUMPED_G(1);
+		break;
+	case 2:
+		LUMPED_G(2);
+		break;
+	case 3:
+		LUMPED_G(3);
+		break;
+	default:
+		LUMPED_G(4);
+		break;
+	}
+#undef LUMPED_G
+}
+
 /* One Newmark step to t (the coupling evaluated at t). The hot kernel: one
  * function on purpose (longer than the rest of the code allows) so that,
  * inlined into step() for each padded mode count, the compiler sees fixed
@@ -309,16 +408,10 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		}
 	/* the lumped DOFs. Newmark: E s1 = Rs with s1' = a1 s1 - ps. Exact:
 	 * s1 = sig + L1s f1, s1' = sigv + L1v f1, f1 = fk + sum_e e_d y_e . q1 */
-	double sig[MAXS], sigv[MAXS], fk[MAXS];
+	double sig[MAXS] = {0.0}, sigv[MAXS] = {0.0}, fk[MAXS];
 	if (exact) {
-		for (int i = 0; i < ns; i++) {
-			double a = 0.0, b = 0.0;
-			for (int j = 0; j < ns; j++) {
-				a += S->Lss[i][j] * S->s[j] + S->Lsv[i][j] * S->sd[j] + S->L0s[i][j] * S->fl[j];
-				b += S->Lvs[i][j] * S->s[j] + S->Lvv[i][j] * S->sd[j] + S->L0v[i][j] * S->fl[j];
-			}
-			sig[i] = a, sigv[i] = b, fk[i] = 0.0;
-		}
+		lumped(S, LUMPED_KNOWN, NULL, NULL, NULL, sig, sigv, ns);
+		memset(fk, 0, sizeof fk);
 	} else {
 		for (int i = 0; i < ns; i++) {
 			ps[i] = S->a1 * S->s[i] + S->sd[i];
@@ -363,12 +456,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	 * exact: + k s1_d + c s1'_d of the known part */
 	double EinvRs[MAXS], s1k[MAXS], v1k[MAXS];
 	if (exact)
-		for (int i = 0; i < ns; i++) {
-			double a = sig[i], b = sigv[i];
-			for (int j = 0; j < ns; j++)
-				a += S->L1s[i][j] * fk[j], b += S->L1v[i][j] * fk[j];
-			s1k[i] = a, v1k[i] = b;
-		}
+		lumped(S, LUMPED_L1, fk, sig, sigv, s1k, v1k, ns);
 	else
 		apply_einv(S, Rs, EinvRs);
 	for (int e = 0; e < nl; e++) {
@@ -448,28 +536,9 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	if (exact) {
 		for (int a = 0; a < na; a++)
 			fk[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
-		for (int i = 0; i < ns; i++) {
-			double a = sig[i], b = sigv[i];
-			for (int j = 0; j < ns; j++)
-				a += S->L1s[i][j] * fk[j], b += S->L1v[i][j] * fk[j];
-			sn[i] = a, sig[i] = b; /* sig: now s1' */
-		}
-		double r[MAXS];
-		for (int i = 0; i < ns; i++) {
-			double a = fk[i];
-			for (int j = 0; j < ns; j++)
-				a -= S->Ct[i][j] * sig[j] + S->Kt[i][j] * sn[j];
-			r[i] = a;
-		}
-		for (int i = 0; i < ns; i++) {
-			double a = 0.0;
-			for (int j = 0; j < ns; j++)
-				a += S->Minv[i][j] * r[j];
-			S->sa[i] = a;
-			S->s[i] = sn[i];
-			S->sd[i] = sig[i];
-			S->fl[i] = fk[i];
-		}
+		lumped(S, LUMPED_L1, fk, sig, sigv, S->s, S->sd, ns);
+		lumped(S, LUMPED_ACCEL, fk, NULL, NULL, NULL, NULL, ns);
+		memcpy(S->fl, fk, sizeof(double) * ns);
 	} else {
 		for (int a = 0; a < na; a++)
 			Rs[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);

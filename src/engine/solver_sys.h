@@ -59,6 +59,12 @@ typedef struct {
 	double Lvs[MAXS][MAXS], Lvv[MAXS][MAXS], L0v[MAXS][MAXS], L1v[MAXS][MAXS];
 	double Kt[MAXS][MAXS], Ct[MAXS][MAXS], Minv[MAXS][MAXS];
 	double fl[MAXS];
+	/* the exact step's lumped products column by column, each column's rows
+	 * padded to a multiple of 4 (zeros beyond ns): LaT[k MAXS + j] is column
+	 * j of Lss, Lsv, L0s (k = 0, 1, 2) in rows 0..ns-1 and of Lvs, Lvv, L0v
+	 * in rows MAXS.., L1T[j] of L1s and L1v alike, RT[j] of Ct and RT[MAXS +
+	 * j] of Kt, MinvT[j] of Minv */
+	double LaT[3 * MAXS][2 * MAXS], L1T[MAXS][2 * MAXS], RT[2 * MAXS][MAXS], MinvT[MAXS][MAXS];
 	double phi_obs[NP];
 	/* lumped: Ms the diagonal of the mass matrix, Mv the vehicle's full one
 	 * when it has off-diagonal terms (mdiag = 0: the semi-trailer) */
@@ -97,6 +103,11 @@ typedef struct {
 	} keep[2];
 	long nkeep;
 } sys;
+
+/* four doubles side by side (GCC vector extension), and the same at any
+ * double's address (as the intrinsics' unaligned loads take them) */
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+typedef double v4u __attribute__((vector_size(4 * sizeof(double)), may_alias, aligned(sizeof(double))));
 
 /* A reduction the compiler may vectorise (-fopenmp-simd): strict IEEE
  * order would otherwise forbid it. */
