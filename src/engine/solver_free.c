@@ -24,22 +24,66 @@ typedef struct {
 			   * map's input x = (z0, u0, u1) of the step from t0 to t1, nx values, padded to nxp */
 	int nax, ntmd, nloads;
 	double *A, *b;
+	/* each group of 4 rows g only has non-zero coefficients in the groups
+	 * of 4 columns lo[g] <= j < hi[g] */
+	int *lo, *hi;
 } free_map;
 
+/* The outputs y: first the vehicle's (the body's and the wheel's peaks,
+ * fc, the axles' forces), then the bridge's (its peaks, the strokes, the
+ * load effects), so that the vehicle's rows follow its state's in the map
+ * and the bridge's come together. */
+enum { Y_NVP = VBIX_WHEEL_ACC - VBIX_BODY_DISP + 1, Y_FC = Y_NVP, Y_FA = Y_FC + 1, Y_NBP = VBIX_NPEAK - Y_NVP };
+_Static_assert(VBIX_BRIDGE_DISP == 0 && VBIX_BODY_DISP == 3 && VBIX_MOMENT == VBIX_WHEEL_ACC + 1 &&
+		       VBIX_SHEAR == VBIX_NPEAK - 1,
+	       "the vehicle's peaks lie between the bridge's");
+
+/* Where the bridge's peaks start in y, after the vehicle's outputs. */
+static int y_bridge(const free_map *fm)
+{
+	return Y_FA + fm->nax;
+}
+
+/* The peaks val into y, and back. */
+static void peaks_to_y(const free_map *fm, const double *val, double *y)
+{
+	double *yb = y + y_bridge(fm);
+	memcpy(yb, val, sizeof(double) * VBIX_BODY_DISP);
+	memcpy(y, val + VBIX_BODY_DISP, sizeof(double) * Y_NVP);
+	memcpy(yb + VBIX_BODY_DISP, val + VBIX_MOMENT, sizeof(double) * (VBIX_NPEAK - VBIX_MOMENT));
+}
+
+static void peaks_from_y(const free_map *fm, const double *y, double *val)
+{
+	const double *yb = y + y_bridge(fm);
+	memcpy(val, yb, sizeof(double) * VBIX_BODY_DISP);
+	memcpy(val + VBIX_BODY_DISP, y, sizeof(double) * Y_NVP);
+	memcpy(val + VBIX_MOMENT, yb + VBIX_BODY_DISP, sizeof(double) * (VBIX_NPEAK - VBIX_MOMENT));
+}
+
+/* z = (q, q', the TMDs' s and s', the vehicle's s and s'): once the axles
+ * are off the span the bridge with its TMDs and the vehicle are two
+ * uncoupled blocks, each in consecutive columns of the map. */
 static void get_z(const sys *S, double *z)
 {
-	memcpy(z, S->q, sizeof(double) * S->n);
-	memcpy(z + S->n, S->qd, sizeof(double) * S->n);
-	memcpy(z + 2 * S->n, S->s, sizeof(double) * S->ns);
-	memcpy(z + 2 * S->n + S->ns, S->sd, sizeof(double) * S->ns);
+	const int n = S->n, nv = S->nv, nt = S->ntmd;
+	memcpy(z, S->q, sizeof(double) * n);
+	memcpy(z + n, S->qd, sizeof(double) * n);
+	memcpy(z + 2 * n, S->s + nv, sizeof(double) * nt);
+	memcpy(z + 2 * n + nt, S->sd + nv, sizeof(double) * nt);
+	memcpy(z + 2 * (n + nt), S->s, sizeof(double) * nv);
+	memcpy(z + 2 * (n + nt) + nv, S->sd, sizeof(double) * nv);
 }
 
 static void put_z(sys *S, const double *z)
 {
-	memcpy(S->q, z, sizeof(double) * S->n);
-	memcpy(S->qd, z + S->n, sizeof(double) * S->n);
-	memcpy(S->s, z + 2 * S->n, sizeof(double) * S->ns);
-	memcpy(S->sd, z + 2 * S->n + S->ns, sizeof(double) * S->ns);
+	const int n = S->n, nv = S->nv, nt = S->ntmd;
+	memcpy(S->q, z, sizeof(double) * n);
+	memcpy(S->qd, z + n, sizeof(double) * n);
+	memcpy(S->s + nv, z + 2 * n, sizeof(double) * nt);
+	memcpy(S->sd + nv, z + 2 * n + nt, sizeof(double) * nt);
+	memcpy(S->s, z + 2 * (n + nt), sizeof(double) * nv);
+	memcpy(S->sd, z + 2 * (n + nt) + nv, sizeof(double) * nv);
 	solver_set_state(S);
 }
 
@@ -52,15 +96,15 @@ static void outputs(sys *S, const out_state *o, const free_map *fm, double t, do
 	for (int a = 0; a < VEHICLE_MAX_AXLES; a++)
 		amin[a] = INFINITY;
 	solver_sample(S, t, &smp, &b, amin);
-	double *lv = y + VBIX_NPEAK + 1 + fm->nax + fm->ntmd;
-	if (o->with_loads)
+	double *stroke = y + y_bridge(fm) + Y_NBP, *lv = stroke + fm->ntmd;
+	if (o->with_loads) {
 		out_load_values(o, &smp, lv);
-	memcpy(y, smp.val, sizeof smp.val);
-	if (o->with_loads)
-		y[VBIX_MOMENT] = lv[0], y[VBIX_SHEAR] = lv[1];
-	y[VBIX_NPEAK] = smp.fc;
-	memcpy(y + VBIX_NPEAK + 1, b.fa, sizeof(double) * fm->nax);
-	memcpy(y + VBIX_NPEAK + 1 + fm->nax, b.stroke, sizeof(double) * fm->ntmd);
+		smp.val[VBIX_MOMENT] = lv[0], smp.val[VBIX_SHEAR] = lv[1];
+	}
+	peaks_to_y(fm, smp.val, y);
+	y[Y_FC] = smp.fc;
+	memcpy(y + Y_FA, b.fa, sizeof(double) * fm->nax);
+	memcpy(stroke, b.stroke, sizeof(double) * fm->ntmd);
 }
 
 /* The road under each axle, (r, r') a pair, into u or from it. */
@@ -74,6 +118,30 @@ static void set_road(sys *S, const double *u, int nu)
 {
 	for (int a = 0; 2 * a < nu; a++)
 		S->lk[a].r = u[2 * a], S->lk[a].rd = u[2 * a + 1];
+}
+
+/* The groups of 4 columns of each group of 4 rows of fm->A with a
+ * non-zero coefficient, from the first (lo) to one past the last (hi);
+ * lo = hi = 0 for zero rows. */
+static int map_ranges(free_map *fm)
+{
+	const int nxp = fm->nxp, ng = fm->rows / 4;
+	fm->lo = malloc(sizeof(int) * (size_t)ng);
+	fm->hi = malloc(sizeof(int) * (size_t)ng);
+	if (!fm->lo || !fm->hi)
+		return VBIX_ENOMEM;
+	for (int g = 0; g < ng; g++) {
+		int lo = nxp, hi = 0;
+		for (int r = 4 * g; r < 4 * g + 4; r++)
+			for (int i = 0; i < nxp; i++)
+				if (fm->A[(size_t)r * (size_t)nxp + (size_t)i] != 0.0) {
+					lo = i < lo ? i : lo;
+					hi = i + 1 > hi ? i + 1 : hi;
+				}
+		fm->lo[g] = hi ? lo / 4 : 0;
+		fm->hi[g] = (hi + 3) / 4;
+	}
+	return VBIX_OK;
 }
 
 /* Reads the map off S's step to t1 (s) and its sample, on a copy of S
@@ -144,25 +212,35 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 			row[nz + nu + k] += C[r * nc + nz + k];
 		fm->b[nz + r] = sb;
 	}
+	if (!rc)
+		rc = map_ranges(fm);
 	free(w), free(smooth), free(x), free(y), free(C), free(c);
 	return rc;
 }
 
 static void map_free(free_map *fm)
 {
-	free(fm->A), free(fm->b);
+	free(fm->A), free(fm->b), free(fm->lo), free(fm->hi);
 }
 
-typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
 typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
 
-/* out = A x + b over rows (a multiple of 4) rows of nv groups of 4 (x
- * padded with zeros): four rows at a time, x held in registers for the
- * usual sizes (nv fixed at compile time). */
+/* out[i] = the sum of s[i]'s four lanes + b[i], i < 4 */
+static inline __attribute__((always_inline)) void sums4(const v4 *s, const double *b, double *out)
+{
+	const v4 h01 = __builtin_shuffle(s[0], s[1], (v4i){0, 4, 2, 6}) + __builtin_shuffle(s[0], s[1], (v4i){1, 5, 3, 7});
+	const v4 h23 = __builtin_shuffle(s[2], s[3], (v4i){0, 4, 2, 6}) + __builtin_shuffle(s[2], s[3], (v4i){1, 5, 3, 7});
+	*(v4u *)out = __builtin_shuffle(h01, h23, (v4i){0, 1, 4, 5}) + __builtin_shuffle(h01, h23, (v4i){2, 3, 6, 7}) +
+		      *(const v4u *)b;
+}
+
+/* out = A x + b over rows (a multiple of 4) rows of nv <= 8 groups of 4
+ * (x padded with zeros): four rows at a time, x held in registers (nv
+ * fixed at compile time). */
 static inline __attribute__((always_inline)) void affine_n(int rows, const double *A, const double *b, const double *x,
 							  double *out, const int nv)
 {
-	v4 xv[(2 * (VBIX_MAX_MODES + MAXS) + 3) / 4];
+	v4 xv[8];
 	for (int j = 0; j < nv; j++)
 		memcpy(&xv[j], x + 4 * j, sizeof xv[j]);
 	for (int r = 0; r < rows; r += 4) {
@@ -174,33 +252,47 @@ static inline __attribute__((always_inline)) void affine_n(int rows, const doubl
 				memcpy(&aij, a + (size_t)(i * nv + j) * 4, sizeof aij);
 				s[i] += aij * xv[j];
 			}
-		/* the four rows' sums side by side */
-		const v4 h01 = __builtin_shuffle(s[0], s[1], (v4i){0, 4, 2, 6}) +
-			       __builtin_shuffle(s[0], s[1], (v4i){1, 5, 3, 7});
-		const v4 h23 = __builtin_shuffle(s[2], s[3], (v4i){0, 4, 2, 6}) +
-			       __builtin_shuffle(s[2], s[3], (v4i){1, 5, 3, 7});
-		v4 br;
-		memcpy(&br, b + r, sizeof br);
-		const v4 o = __builtin_shuffle(h01, h23, (v4i){0, 1, 4, 5}) +
-			     __builtin_shuffle(h01, h23, (v4i){2, 3, 6, 7}) + br;
-		memcpy(out + r, &o, sizeof o);
+		sums4(s, b + r, out + r);
 	}
 }
 
-SOLVER_HOT static void affine(int rows, int nzp, const double *A, const double *b, const double *x, double *out)
+/* out = A x + b over fm's rows, four at a time, each group over the
+ * columns where it has non-zero coefficients only (x padded with zeros):
+ * for the larger maps, where x does not fit in registers and about half
+ * the coefficients are zero (the bridge's and the vehicle's blocks). */
+static inline __attribute__((always_inline)) void affine_sparse(const free_map *fm, const double *restrict x,
+								 double *restrict out)
 {
-	switch (nzp / 4) {
+	const int nxp = fm->nxp, ng = fm->rows / 4;
+	const int *restrict lo = fm->lo, *restrict hi = fm->hi;
+	for (int g = 0; g < ng; g++) {
+		const double *restrict a0 = fm->A + (size_t)g * 4 * (size_t)nxp, *restrict a1 = a0 + nxp,
+				       *restrict a2 = a1 + nxp, *restrict a3 = a2 + nxp;
+		v4 s[4] = {{0.0}};
+		for (int k = 4 * lo[g], ke = 4 * hi[g]; k < ke; k += 4) {
+			const v4 xk = *(const v4u *)(x + k);
+			s[0] += *(const v4u *)(a0 + k) * xk, s[1] += *(const v4u *)(a1 + k) * xk;
+			s[2] += *(const v4u *)(a2 + k) * xk, s[3] += *(const v4u *)(a3 + k) * xk;
+		}
+		sums4(s, fm->b + 4 * g, out + 4 * g);
+	}
+}
+
+/* out = fm's A x + b; x padded with zeros. */
+SOLVER_HOT static void affine(const free_map *fm, const double *x, double *out)
+{
+	switch (fm->nxp / 4) {
 	case 6:
-		affine_n(rows, A, b, x, out, 6);
+		affine_n(fm->rows, fm->A, fm->b, x, out, 6);
 		break;
 	case 7:
-		affine_n(rows, A, b, x, out, 7);
+		affine_n(fm->rows, fm->A, fm->b, x, out, 7);
 		break;
 	case 8:
-		affine_n(rows, A, b, x, out, 8);
+		affine_n(fm->rows, fm->A, fm->b, x, out, 8);
 		break;
 	default:
-		affine_n(rows, A, b, x, out, nzp / 4);
+		affine_sparse(fm, x, out);
 		break;
 	}
 }
@@ -230,14 +322,14 @@ int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, 
 	get_z(S, x);
 	if (nu)
 		get_road(S, x + nz);
-	const double *y = out + nz, *fa = y + VBIX_NPEAK + 1, *stroke = fa + fm.nax;
+	const double *y = out + nz, *fa = y + Y_FA, *stroke = y + y_bridge(&fm) + Y_NBP;
 	out_sample smp = {0};
 	smp.fc_defined = S->lk[0].dof >= 0;
 	smp.naxles = S->nax;
 	smp.axle_force = fa;
 	smp.ntmd = S->ntmd;
 	smp.stroke = stroke;
-	smp.tmd_disp = x + 2 * S->n + S->nv;
+	smp.tmd_disp = x + 2 * S->n;
 	smp.nmodes = S->n;
 	smp.phi_obs = S->phi_obs;
 	smp.q = x;
@@ -247,12 +339,12 @@ int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, 
 		solver_place_axles(S, t);
 		if (nu)
 			get_road(S, x + nz + nu);
-		affine(fm.rows, fm.nxp, fm.A, fm.b, x, out);
+		affine(&fm, x, out);
 		memcpy(x, out, sizeof(double) * (size_t)nz);
 		memcpy(x + nz, x + nz + nu, sizeof(double) * (size_t)nu);
 		smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
-		memcpy(smp.val, y, sizeof smp.val);
-		smp.fc = y[VBIX_NPEAK];
+		peaks_from_y(&fm, y, smp.val);
+		smp.fc = y[Y_FC];
 		rc = out_record(o, &smp, k, 0, err);
 	}
 	if (!rc)
