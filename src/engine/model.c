@@ -278,6 +278,7 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 		exact_dt_free(m, passage);
 	else
 		m->dt_free = m->dt; /* the user's step throughout */
+	m->mid_refine = exact && m->dt > (1 + 1e-9) / (FREE_SAMPLE_STEPS * sample_frequency(m, passage));
 	return VBIX_OK;
 }
 

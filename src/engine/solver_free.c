@@ -92,15 +92,8 @@ static void outputs(sys *S, const out_state *o, const free_map *fm, double t, do
 {
 	out_sample smp;
 	solver_sample_buf b;
-	double amin[VEHICLE_MAX_AXLES];
-	for (int a = 0; a < VEHICLE_MAX_AXLES; a++)
-		amin[a] = INFINITY;
-	solver_sample(S, t, &smp, &b, amin);
 	double *stroke = y + y_bridge(fm) + Y_NBP, *lv = stroke + fm->ntmd;
-	if (o->with_loads) {
-		out_load_values(o, &smp, lv);
-		smp.val[VBIX_MOMENT] = lv[0], smp.val[VBIX_SHEAR] = lv[1];
-	}
+	solver_sample_loads(S, o, t, &smp, &b, lv);
 	peaks_to_y(fm, smp.val, y);
 	y[Y_FC] = smp.fc;
 	memcpy(y + Y_FA, b.fa, sizeof(double) * fm->nax);

@@ -262,7 +262,7 @@ static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v
 
 void solver_record_mids(sys *S, out_state *o)
 {
-	if (!S->exact)
+	if (!S->m->mid_refine)
 		return;
 	o->mid = mid_sample;
 	o->mid_ctx = S;
@@ -278,7 +278,7 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 		cross_sections(S, o, t, b.fa, ftmd);
 	keep_sample(S, t, b.fa, ftmd);
 	const int rc = out_record(o, &smp, k, in_passage, err);
-	if (in_passage && in_passage != 3 && S->exact)
+	if (in_passage && in_passage != 3 && o->mid)
 		keep_state(S, k, t);
 	return rc;
 }

@@ -162,7 +162,9 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 
 /* Lets the outputs o refine the passage's peaks on the exact scheme's
  * trajectory between samples (out_refine): the middle of a step from the
- * states S keeps at the samples (nothing for Newmark). */
+ * states S keeps at the samples, where the passage's step samples the
+ * bridge's modes coarser than the free phase's would (model.c; nothing
+ * for Newmark). */
 void solver_record_mids(sys *S, out_state *o);
 
 /* Each axle's minimum contact force into res from amin (N). */
