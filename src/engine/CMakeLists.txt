@@ -13,6 +13,7 @@ add_library(vbix_engine STATIC
   model_road.c
   model.c
   solver.c
+  solver_setup.c
   solver_start.c
   solver_record.c
   solver_free.c

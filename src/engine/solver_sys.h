@@ -124,6 +124,13 @@ static inline __attribute__((always_inline)) double dot(int n, const double *res
  * success. */
 int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS]);
 
+/* The step matrices of S for model m (with or without its TMDs) and a
+ * step dt (s); clears the state (solver_setup.c). */
+int solver_setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_error *err);
+
+/* The same for a new step dt (s), carrying S's state over. */
+int solver_restep(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_error *err);
+
 /* Places the vehicle and its axles at time t (s): positions, modal vectors
  * where they touch the beam (zero on the rigid road), the road under them. */
 void solver_place_axles(sys *S, double t);
