@@ -161,10 +161,10 @@ static void choose_dt_free(vbix_model *m)
  * over a step, within 0.1 % of the wheel's peaks. With the convective
  * term the tyre's rate jumps where the wheel crosses a crack, and a jump
  * is sampled to first order only: that passage keeps FREE_SAMPLE_STEPS.
- * The free phase, whose ringing modes the map steps cheaply
- * (solver_free.c), samples FREE_SAMPLE_STEPS per period
- * (tests/test_solver.c halves both); MIN_STEPS_PASSAGE_EXACT in the
- * passage. */
+ * The free phase keeps the passage's step where its peaks are refined
+ * the same way (a smooth road: solver_free.c), and otherwise samples
+ * FREE_SAMPLE_STEPS per period (tests/test_solver.c halves both);
+ * MIN_STEPS_PASSAGE_EXACT in the passage. */
 #define LOAD_STEPS 32.0
 #define PASSAGE_SAMPLE_STEPS 12.0
 #define FREE_SAMPLE_STEPS 20.0
@@ -272,13 +272,16 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 				 f_max, m->dt, steps, m->kin.t_total, MAX_STEPS);
 	}
 	p->dt = m->dt;
+	m->mid_refine = exact && m->dt > (1 + 1e-9) / (FREE_SAMPLE_STEPS * sample_frequency(m, passage));
 	if (!given && !exact)
 		choose_dt_free(m);
-	else if (!given)
+	else if (!given && !(m->mid_refine && !m->road))
 		exact_dt_free(m, passage);
 	else
-		m->dt_free = m->dt; /* the user's step throughout */
-	m->mid_refine = exact && m->dt > (1 + 1e-9) / (FREE_SAMPLE_STEPS * sample_frequency(m, passage));
+		m->dt_free = m->dt; /* the user's step, or the passage's refined between samples */
+	/* on a rough road the vehicle's middles would need the road there, which the
+	 * free phase's map does not carry (solver_free.c) */
+	m->mid_free = m->mid_refine && !m->road && m->dt_free == m->dt;
 	return VBIX_OK;
 }
 

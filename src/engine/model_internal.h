@@ -20,8 +20,9 @@ struct vbix_model {
 	vbix_kinematics kin;
 	double dt;      /* s, step of the passage (and of the free phase unless dt_free says otherwise) */
 	double dt_free; /* s, step of the free phase, <= dt (against phase drift) */
-	int mid_refine; /* exact, and the passage samples the bridge's modes coarser than the free phase
-			 * needs: its peaks are refined at the middles of steps (solver_record.c) */
+	int mid_refine; /* exact, and the passage samples the bridge's modes coarser than 20 a period:
+			 * its peaks are refined at the middles of steps (solver_record.c) */
+	int mid_free;   /* and so are the free phase's, at the passage's step (smooth road) */
 	double static_deflection;
 	road_surface *road; /* NULL = smooth; built by model_road_build (model_road.c) */
 	double runup;       /* m driven at v0 on the road before x0 (0 = none; p.road_runup resolved) */

@@ -5,7 +5,10 @@
  * u1) + p, and every output of a sample is affine in them,
  * y = C (z, u) + c. Both are read off the solver's own
  * step and sample by stepping unit states, so the physics is written once;
- * a step then costs one small matrix-vector product. */
+ * a step then costs one small matrix-vector product. Where the outputs
+ * refine the free phase's peaks between samples (a smooth road, at the
+ * passage's step), the outputs at the middle of a step are read off the
+ * same way (solver_mid_state) into a second map, used near peaks only. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +30,10 @@ typedef struct {
 	/* each group of 4 rows g only has non-zero coefficients in the groups
 	 * of 4 columns lo[g] <= j < hi[g] */
 	int *lo, *hi;
+	/* the outputs at the middle of the step, y = Am x + bm (rows 4-padded
+	 * ny, nxp columns), when the outputs refine the free phase's peaks on
+	 * them (out_state.mid_free; smooth road); NULL otherwise */
+	double *Am, *bm;
 } free_map;
 
 /* The outputs y: first the vehicle's (the body's and the wheel's peaks,
@@ -137,6 +144,40 @@ static int map_ranges(free_map *fm)
 	return VBIX_OK;
 }
 
+/* Column i of a state's map Z (rows ldz apart) from w's state after
+ * probe i, less the constant part z0 that probe -1 (the zero input) gave
+ * (x: room for the state). */
+static void probe_column(const sys *w, int i, double *x, double *Z, int ldz, double *z0)
+{
+	get_z(w, x);
+	for (int r = 0; r < 2 * (w->n + w->ns); r++) {
+		if (i < 0)
+			z0[r] = x[r];
+		else
+			Z[r * ldz + i] = x[r] - z0[r];
+	}
+}
+
+/* The rows (nxp apart) and constants b of the outputs y = C (z, u) + c
+ * of a state z = Z x + z0 over fm's input x (Z: nz rows ldz apart): the
+ * outputs' part through z; the road u's own part is the caller's. */
+static void outputs_of(const free_map *fm, const double *C, const double *c, const double *Z, int ldz,
+		       const double *z0, double *rows, double *b)
+{
+	const int nz = fm->nz, nc = nz + fm->nu;
+	for (int r = 0; r < fm->ny; r++) {
+		double *row = rows + (size_t)r * (size_t)fm->nxp;
+		double sb = c[r];
+		for (int k = 0; k < nz; k++) {
+			const double crk = C[r * nc + k];
+			sb += crk * z0[k];
+			for (int i = 0; i < fm->nx; i++)
+				row[i] += crk * Z[k * ldz + i];
+		}
+		b[r] = sb;
+	}
+}
+
 /* Reads the map off S's step to t1 (s) and its sample, on a copy of S
  * whose model has no road, so that the probes set the road under the
  * axles themselves (each probe sets the whole state, so one copy serves
@@ -151,12 +192,22 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 	fm->rows = (nz + ny + 3) & ~3;
 	fm->A = calloc((size_t)nxp * (size_t)fm->rows, sizeof(double));
 	fm->b = calloc((size_t)fm->rows, sizeof(double));
+	/* the middle's state Zm x + zm (solver_mid_state), when wanted */
+	const int mids = o->mid_free && !nu, nyp = (ny + 3) & ~3;
+	if (mids) {
+		fm->Am = calloc((size_t)nxp * (size_t)nyp, sizeof(double));
+		fm->bm = calloc((size_t)nyp, sizeof(double));
+	}
+	double *Zm = mids ? malloc(sizeof(double) * (size_t)nz * (size_t)nx) : NULL, *zm = calloc((size_t)nz, sizeof(double));
 	double *P = fm->A, *p = fm->b, *C = malloc(sizeof(double) * (size_t)ny * (size_t)nc),
 	       *c = malloc(sizeof(double) * (size_t)ny);
 	sys *w = malloc(sizeof *w);
 	vbix_model *smooth = malloc(sizeof *smooth);
 	double *x = calloc((size_t)nxp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
-	int rc = !fm->A || !fm->b || !C || !c || !w || !smooth || !x || !y ? VBIX_ENOMEM : VBIX_OK;
+	int rc = !fm->A || !fm->b || !C || !c || !w || !smooth || !x || !y || !zm ||
+			 (mids && (!fm->Am || !fm->bm || !Zm))
+		     ? VBIX_ENOMEM
+		     : VBIX_OK;
 	if (!rc) {
 		memcpy(w, S, sizeof *S);
 		*smooth = *S->m;
@@ -181,39 +232,35 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 			}
 		}
 		set_road(w, x + nz + nu, nu);
+		if (mids)
+			solver_keep_state(w, 0, t1 - w->dt);
 		if ((rc = solver_step(w, t1)) != 0)
 			break;
-		get_z(w, x);
-		for (int r = 0; r < nz; r++) {
-			if (i < 0)
-				p[r] = x[r];
-			else
-				P[r * nxp + i] = x[r] - p[r];
+		probe_column(w, i, x, P, nxp, p);
+		if (mids) {
+			solver_mid_state(w, 1);
+			probe_column(w, i, x, Zm, nx, zm);
 		}
 	}
-	/* the outputs' rows: y1 = C (z1, u1) + c with z1 = P x + p */
-	for (int r = 0; r < ny && !rc; r++) {
-		double *row = fm->A + (size_t)(nz + r) * (size_t)nxp;
-		double sb = c[r];
-		for (int k = 0; k < nz; k++) {
-			const double crk = C[r * nc + k];
-			sb += crk * p[k];
-			for (int i = 0; i < nx; i++)
-				row[i] += crk * P[k * nxp + i];
-		}
-		for (int k = 0; k < nu; k++)
-			row[nz + nu + k] += C[r * nc + nz + k];
-		fm->b[nz + r] = sb;
+	if (!rc) {
+		/* the outputs' rows: y1 = C (z1, u1) + c with z1 = P x + p */
+		outputs_of(fm, C, c, P, nxp, p, fm->A + (size_t)nz * (size_t)nxp, fm->b + nz);
+		for (int r = 0; r < ny; r++)
+			for (int k = 0; k < nu; k++)
+				fm->A[(size_t)(nz + r) * (size_t)nxp + (size_t)(nz + nu + k)] += C[r * nc + nz + k];
+		/* and at the middle: C zm' + c with zm' = Zm x + zm (u = 0) */
+		if (mids)
+			outputs_of(fm, C, c, Zm, nx, zm, fm->Am, fm->bm);
 	}
 	if (!rc)
 		rc = map_ranges(fm);
-	free(w), free(smooth), free(x), free(y), free(C), free(c);
+	free(w), free(smooth), free(x), free(y), free(C), free(c), free(Zm), free(zm);
 	return rc;
 }
 
 static void map_free(free_map *fm)
 {
-	free(fm->A), free(fm->b), free(fm->lo), free(fm->hi);
+	free(fm->A), free(fm->b), free(fm->lo), free(fm->hi), free(fm->Am), free(fm->bm);
 }
 
 typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
@@ -301,20 +348,54 @@ int solver_free_applies(const sys *S, long n_free)
 	return n_free > 4 * (2 * (S->n + S->ns) + 1);
 }
 
-int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, double dt, vbix_error *err)
+/* The map's inputs of the last steps, for their middles: x[k % 3] that of
+ * step k (from sample k - 1 to k), for k_first <= k <= k_last. */
+typedef struct {
+	const free_map *fm;
+	double *x[3];
+	long k_first, k_last;
+} free_mids;
+
+/* out_state.mid over the map: |value| of each peak at the middle of step
+ * k, the last sample's or the one before. */
+static int map_mid(void *ctx, const out_state *o, long k, double t, double *v)
+{
+	(void)o, (void)t;
+	const free_mids *fd = ctx;
+	const free_map *fm = fd->fm;
+	if (k < fd->k_first || k > fd->k_last || k < fd->k_last - 1)
+		return 1;
+	const double *x = fd->x[k % 3];
+	double y[VBIX_NPEAK + 1 + VEHICLE_MAX_AXLES + VBIX_MAX_TMDS + OUT_MAXLOADS], val[VBIX_NPEAK];
+	for (int r = 0; r < fm->ny; r++)
+		y[r] = fm->bm[r] + dot(fm->nxp, fm->Am + (size_t)r * (size_t)fm->nxp, x);
+	peaks_from_y(fm, y, val);
+	for (int i = 0; i < VBIX_NPEAK; i++)
+		v[i] = fabs(val[i]);
+	return 0;
+}
+
+INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, double dt, vbix_error *err)
 {
 	free_map fm = {0};
 	int rc = map_make(S, o, &fm, t0 + dt);
 	const int nz = fm.nz, nu = fm.nu;
-	double *x = calloc((size_t)fm.nxp, sizeof(double)), *out = calloc((size_t)fm.rows + 1, sizeof(double));
-	if (rc || !x || !out) {
-		free(x), free(out), map_free(&fm);
+	/* the inputs of the last three steps (each z0, u0, u1), for the middles */
+	double *xb = calloc(3 * (size_t)fm.nxp, sizeof(double)), *out = calloc((size_t)fm.rows + 1, sizeof(double));
+	if (rc || !xb || !out) {
+		free(xb), free(out), map_free(&fm);
 		return rc == VBIX_ENOMEM || !rc ? vbix_fail(err, VBIX_ENOMEM, "out of memory")
 						: vbix_fail(err, VBIX_ENUMERIC, "solver: singular system in the free phase");
 	}
+	free_mids fd = {&fm, {xb, xb + fm.nxp, xb + 2 * fm.nxp}, k_first, k_first - 1};
+	double *x = fd.x[k_first % 3];
 	get_z(S, x);
 	if (nu)
 		get_road(S, x + nz);
+	int (*mid)(void *, const struct out_state *, long, double, double *) = o->mid;
+	void *mid_ctx = o->mid_ctx;
+	if (fm.Am)
+		o->mid = map_mid, o->mid_ctx = &fd;
 	const double *y = out + nz, *fa = y + Y_FA, *stroke = y + y_bridge(&fm) + Y_NBP;
 	out_sample smp = {0};
 	smp.fc_defined = S->lk[0].dof >= 0;
@@ -322,27 +403,33 @@ int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, 
 	smp.axle_force = fa;
 	smp.ntmd = S->ntmd;
 	smp.stroke = stroke;
-	smp.tmd_disp = x + 2 * S->n;
 	smp.nmodes = S->n;
 	smp.phi_obs = S->phi_obs;
-	smp.q = x;
 	smp.load_vals = stroke + fm.ntmd;
 	for (long k = k_first; k <= k_last && !rc; k++) {
 		const double t = t0 + (double)(k - k_first + 1) * dt;
+		double *xn = fd.x[(k + 1) % 3];
+		x = fd.x[k % 3];
 		solver_place_axles(S, t);
 		if (nu)
 			get_road(S, x + nz + nu);
 		affine(&fm, x, out);
-		memcpy(x, out, sizeof(double) * (size_t)nz);
-		memcpy(x + nz, x + nz + nu, sizeof(double) * (size_t)nu);
+		for (int i = 0; i < nz; i++)
+			xn[i] = out[i];
+		for (int i = 0; i < nu; i++)
+			xn[nz + i] = x[nz + nu + i];
+		fd.k_last = k;
 		smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
+		smp.tmd_disp = xn + 2 * S->n;
+		smp.q = xn;
 		peaks_from_y(&fm, y, smp.val);
 		smp.fc = y[Y_FC];
 		rc = out_record(o, &smp, k, 0, err);
 	}
 	if (!rc)
-		put_z(S, x);
-	free(x), free(out);
+		put_z(S, fd.x[(k_last + 1) % 3]);
+	o->mid = mid, o->mid_ctx = mid_ctx;
+	free(xb), free(out);
 	map_free(&fm);
 	return rc;
 }

@@ -67,6 +67,7 @@ typedef struct out_state {
 	 * gave (k & 1 = i), 0 none */
 	int (*mid)(void *ctx, const struct out_state *o, long k, double t, double *v);
 	void *mid_ctx;
+	int mid_free; /* and of the free phase's steps too */
 	long mid_k[2];
 	double mid_v[2][VBIX_NPEAK];
 	vbix_envelope *env;           /* the envelope being filled, or NULL */
@@ -148,8 +149,9 @@ static inline const double *out_mid(out_state *o, long k, double t)
 /* Between samples the peak of a smooth quantity is higher than the samples
  * around it: when the last sample is a local maximum of |value| near its
  * phase's peak, the vertex of a parabola through it and its neighbours
- * updates that peak. In the passage, where the solver gives the middle of
- * the steps (o->mid), the neighbours are those middles, or the parabola
+ * updates that peak. Where the solver gives the middle of the steps
+ * (o->mid: the passage, and the free phase with o->mid_free), the
+ * neighbours are those middles, or the parabola
  * moves to whichever of them is higher (five points at half the step);
  * elsewhere they are the samples before and after. Not the moment and
  * shear of the passage, whose peaks are kinks and jumps under a moving
@@ -163,7 +165,9 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 	const double h2 = s->t - o->back_t;
 	if (o->nback >= 2) {
 		const int ph = o->back_phase;
-		int mids = o->mid && ph && in_passage && in_passage != 3 && fabs(h2 - o->back_h) <= 1e-9 * h2;
+		/* within one phase: the candidate at the passage's last sample keeps the samples' parabola */
+		int mids = o->mid && (ph ? in_passage && in_passage != 3 : o->mid_free && !in_passage) &&
+			   fabs(h2 - o->back_h) <= 1e-9 * h2;
 		const double near = mids ? OUT_NEAR_MIDS : OUT_NEAR_SAMPLES;
 		const double *pk = ph ? res->passage.v : res->free.v;
 		const double *m0 = NULL, *m1 = NULL;

@@ -7,15 +7,6 @@
 #include "solver_out.h"
 #include "solver_sys.h"
 
-/* Copies of a few doubles, every step: GCC would turn the loops into
- * memcpy calls that cost more than the copies (callgrind: 150 000
- * instructions a passage). */
-#if defined(__GNUC__) && !defined(__clang__)
-#define INLINE_COPIES __attribute__((optimize("no-tree-loop-distribute-patterns")))
-#else
-#define INLINE_COPIES
-#endif
-
 /* The contact force of axle e on the road or beam, N. One axle: the
  * vehicle's weight less its inertia forces, F_c = P - sum_ij M_ij a_j
  * (equilibrium of the vehicle, exact at every step). Several: the tyre's
@@ -178,9 +169,7 @@ void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, 
 	smp->val[VBIX_MOMENT] = lv[0], smp->val[VBIX_SHEAR] = lv[1];
 }
 
-/* Keeps the state of sample k at t (s), for the middle of the steps after
- * it (mid_sample). */
-INLINE_COPIES static void keep_state(sys *S, long k, double t)
+INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
 {
 	const int n = S->n, ns = S->ns;
 	S->nkeep = k;
@@ -192,37 +181,14 @@ INLINE_COPIES static void keep_state(sys *S, long k, double t)
 		z->s[i] = S->s[i], z->sd[i] = S->sd[i], z->fl[i] = S->fl[i];
 }
 
-/* The middle of the step from sample k - 1 to sample k of the passage on
- * the exact scheme's own trajectory (docs/physics.md §7.6): over half a
- * step from the state at k - 1 under the step's load, linear from its
- * value at k - 1 to the mean of both ends, with no solve; there the
- * sample is taken as at a step (the links' forces and the accelerations
- * from the state, the axles where they are then) and |value| of each peak
- * quantity goes into v. k is the last sample (S's state, S->nkeep + 1) or
- * the one before, t (s) the middle; S is left as it was. */
-static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v)
+int solver_mid_state(sys *S, long k)
 {
-	sys *S = ctx;
-	const int n = S->n, ns = S->ns, nax = S->nax;
+	const int n = S->n, ns = S->ns;
 	const long last = S->nkeep + 1;
 	if (k < 1 || (k != last && k != last - 1))
 		return 1;
 	typeof(S->keep[0]) *z0 = &S->keep[(k - 1) & 1], *z1 = k == last ? NULL : &S->keep[k & 1];
 	const double *F1 = z1 ? z1->F : S->F, *fl1 = z1 ? z1->fl : S->fl;
-	/* what the sample changes in S */
-	double q[NP], qd[NP], qa[NP], F[NP], s[MAXS], sd[MAXS], sa[MAXS], fl[MAXS], obs[3], wt[VBIX_MAX_TMDS];
-	double g[VEHICLE_MAX_AXLES][NP], h[VEHICLE_MAX_AXLES][NP];
-	link lk[VEHICLE_MAX_AXLES];
-	const double x_ref = S->x_ref, v_ref = S->v_ref;
-	memcpy(q, S->q, sizeof(double) * n), memcpy(qd, S->qd, sizeof(double) * n);
-	memcpy(qa, S->qa, sizeof(double) * n), memcpy(F, S->F, sizeof(double) * n);
-	memcpy(s, S->s, sizeof(double) * ns), memcpy(sd, S->sd, sizeof(double) * ns);
-	memcpy(sa, S->sa, sizeof(double) * ns), memcpy(fl, S->fl, sizeof(double) * ns);
-	memcpy(obs, S->obs, sizeof obs), memcpy(wt, S->wt, sizeof(double) * S->ntmd);
-	memcpy(lk, S->lk, sizeof(link) * nax);
-	for (int e = 0; e < nax; e++)
-		memcpy(g[e], S->lk[e].g, sizeof(double) * n), memcpy(h[e], S->lk[e].h, sizeof(double) * n);
-
 	for (int j = 0; j < n; j++) {
 		const double Fm = 0.5 * (z0->F[j] + F1[j]);
 		S->q[j] = S->hpa11[j] * z0->q[j] + S->hpa12[j] * z0->qd[j] + S->hpb0[j] * z0->F[j] + S->hpb1[j] * Fm;
@@ -239,6 +205,33 @@ static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v
 		}
 		S->s[i] = a, S->sd[i] = b;
 	}
+	return 0;
+}
+
+/* |value| of each peak quantity into v at the middle t (s) of the step
+ * from sample k - 1 to sample k (solver_mid_state), sampled as at a step
+ * (the links' forces and the accelerations from the state, the axles
+ * where they are then); S is left as it was. */
+static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v)
+{
+	sys *S = ctx;
+	const int n = S->n, ns = S->ns, nax = S->nax;
+	/* what the sample changes in S */
+	double q[NP], qd[NP], qa[NP], F[NP], s[MAXS], sd[MAXS], sa[MAXS], fl[MAXS], obs[3], wt[VBIX_MAX_TMDS];
+	double g[VEHICLE_MAX_AXLES][NP], h[VEHICLE_MAX_AXLES][NP];
+	link lk[VEHICLE_MAX_AXLES];
+	const double x_ref = S->x_ref, v_ref = S->v_ref;
+	memcpy(q, S->q, sizeof(double) * n), memcpy(qd, S->qd, sizeof(double) * n);
+	memcpy(qa, S->qa, sizeof(double) * n), memcpy(F, S->F, sizeof(double) * n);
+	memcpy(s, S->s, sizeof(double) * ns), memcpy(sd, S->sd, sizeof(double) * ns);
+	memcpy(sa, S->sa, sizeof(double) * ns), memcpy(fl, S->fl, sizeof(double) * ns);
+	memcpy(obs, S->obs, sizeof obs), memcpy(wt, S->wt, sizeof(double) * S->ntmd);
+	memcpy(lk, S->lk, sizeof(link) * nax);
+	for (int e = 0; e < nax; e++)
+		memcpy(g[e], S->lk[e].g, sizeof(double) * n), memcpy(h[e], S->lk[e].h, sizeof(double) * n);
+
+	if (solver_mid_state(S, k))
+		return 1;
 	solver_place_axles(S, t);
 	solver_set_state(S);
 	out_sample smp;
@@ -266,6 +259,7 @@ void solver_record_mids(sys *S, out_state *o)
 		return;
 	o->mid = mid_sample;
 	o->mid_ctx = S;
+	o->mid_free = S->m->mid_free;
 }
 
 int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double *amin, vbix_error *err)
@@ -278,8 +272,8 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 		cross_sections(S, o, t, b.fa, ftmd);
 	keep_sample(S, t, b.fa, ftmd);
 	const int rc = out_record(o, &smp, k, in_passage, err);
-	if (in_passage && in_passage != 3 && o->mid)
-		keep_state(S, k, t);
+	if (o->mid && (in_passage == 1 || in_passage == 2 || o->mid_free))
+		solver_keep_state(S, k, t);
 	return rc;
 }
 

@@ -104,6 +104,15 @@ typedef struct {
 	long nkeep;
 } sys;
 
+/* For functions that copy a few doubles every step: GCC would turn the
+ * loops into memcpy calls that cost more than the copies (callgrind:
+ * 150 000 instructions a passage). */
+#if defined(__GNUC__) && !defined(__clang__)
+#define INLINE_COPIES __attribute__((optimize("no-tree-loop-distribute-patterns")))
+#else
+#define INLINE_COPIES
+#endif
+
 /* four doubles side by side (GCC vector extension), and the same at any
  * double's address (as the intrinsics' unaligned loads take them) */
 typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
@@ -170,9 +179,21 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 /* Lets the outputs o refine the passage's peaks on the exact scheme's
  * trajectory between samples (out_refine): the middle of a step from the
  * states S keeps at the samples, where the passage's step samples the
- * bridge's modes coarser than the free phase's would (model.c; nothing
- * for Newmark). */
+ * bridge's modes coarser than 20 a period (model.c; nothing for Newmark),
+ * and the free phase's too where it keeps that step (model.c, mid_free). */
 void solver_record_mids(sys *S, out_state *o);
+
+/* Keeps the state of sample k at t (s), for the middle of the steps after
+ * it (solver_mid_state). */
+void solver_keep_state(sys *S, long k, double t);
+
+/* The middle of the step from sample k - 1 to sample k on the exact
+ * scheme's own trajectory (docs/physics.md §7.6) into S's q, q', s, s'
+ * (nothing else of S is updated): over half a step from the state kept at
+ * k - 1 under the step's load, linear from its value at k - 1 to the mean
+ * of both ends, with no solve. k is the last sample (S's state, kept as
+ * S->nkeep + 1) or the one before; 1 (S untouched) for any other. */
+int solver_mid_state(sys *S, long k);
 
 /* Each axle's minimum contact force into res from amin (N). */
 void solver_axle_minima(const vbix_model *m, const double *amin, vbix_case_result *res);

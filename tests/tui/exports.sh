@@ -18,7 +18,7 @@ if ! mount -t tmpfs -o size=256k tmpfs "$FULL" 2>"$WORK/mount.err"; then
 	exit 77
 fi
 trap 'T kill-server >/dev/null 2>&1; umount -l "$FULL" 2>/dev/null; rm -rf "$WORK"' EXIT
-dd if=/dev/zero of="$FULL/filler" bs=1k count=224 status=none
+dd if=/dev/zero of="$FULL/filler" bs=1k count=250 status=none
 free_kb=$(df -k --output=avail "$FULL" | tail -1 | tr -d ' ')
 echo "   tmpfs: ${free_kb} KB left"
 
@@ -52,7 +52,7 @@ umount -l "$FULL"
 # a large CSV: the estimate asks first; any other key declines
 SLOW="$WORK/slow"
 mkdir -p "$SLOW"
-CWD="$SLOW" start 100 30 TERM=xterm -- --set vehicle.v0=2km/h
+CWD="$SLOW" start 100 30 TERM=xterm -- --set vehicle.v0=1km/h
 wait_for "Peaks" 150
 wait_for "f1 " 150
 keys C
