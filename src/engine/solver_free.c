@@ -161,18 +161,19 @@ static void probe_column(const sys *w, int i, double *x, double *Z, int ldz, dou
 /* The rows (nxp apart) and constants b of the outputs y = C (z, u) + c
  * of a state z = Z x + z0 over fm's input x (Z: nz rows ldz apart): the
  * outputs' part through z; the road u's own part is the caller's. */
-static void outputs_of(const free_map *fm, const double *C, const double *c, const double *Z, int ldz,
-		       const double *z0, double *rows, double *b)
+static void outputs_of(const free_map *fm, const double *restrict C, const double *restrict c,
+		       const double *restrict Z, int ldz, const double *restrict z0, double *restrict rows,
+		       double *restrict b)
 {
-	const int nz = fm->nz, nc = nz + fm->nu;
+	const int nz = fm->nz, nc = nz + fm->nu, nx = fm->nx;
 	for (int r = 0; r < fm->ny; r++) {
-		double *row = rows + (size_t)r * (size_t)fm->nxp;
+		double *restrict row = rows + (size_t)r * (size_t)fm->nxp;
 		double sb = c[r];
 		for (int k = 0; k < nz; k++) {
-			const double crk = C[r * nc + k];
+			const double crk = C[r * nc + k], *restrict zk = Z + (size_t)k * (size_t)ldz;
 			sb += crk * z0[k];
-			for (int i = 0; i < fm->nx; i++)
-				row[i] += crk * Z[k * ldz + i];
+			for (int i = 0; i < nx; i++)
+				row[i] += crk * zk[i];
 		}
 		b[r] = sb;
 	}
@@ -408,7 +409,7 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 	smp.load_vals = stroke + fm.ntmd;
 	for (long k = k_first; k <= k_last && !rc; k++) {
 		const double t = t0 + (double)(k - k_first + 1) * dt;
-		double *xn = fd.x[(k + 1) % 3];
+		double *restrict xn = fd.x[(k + 1) % 3];
 		x = fd.x[k % 3];
 		solver_place_axles(S, t);
 		if (nu)
