@@ -179,11 +179,12 @@ static void outputs_of(const free_map *fm, const double *restrict C, const doubl
 	}
 }
 
-/* Reads the map off S's step to t1 (s) and its sample, on a copy of S
- * whose model has no road, so that the probes set the road under the
- * axles themselves (each probe sets the whole state, so one copy serves
- * them all). */
-static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
+/* Reads the map off S's step to t1 (s) and its sample. On a rough road
+ * the probes run on a copy of S whose model has no road, so that they set
+ * the road under the axles themselves (each probe sets the whole state, so
+ * one copy serves them all); on a smooth one on S itself, whose state they
+ * leave undefined. */
+static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 {
 	const int nz = fm->nz = 2 * (S->n + S->ns), nu = fm->nu = S->m->road ? 2 * S->nax : 0;
 	const int nx = fm->nx = nz + 2 * nu, nxp = fm->nxp = (nx + 3) & ~3, nc = nz + nu;
@@ -202,18 +203,18 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 	double *Zm = mids ? malloc(sizeof(double) * (size_t)nz * (size_t)nx) : NULL, *zm = calloc((size_t)nz, sizeof(double));
 	double *P = fm->A, *p = fm->b, *C = malloc(sizeof(double) * (size_t)ny * (size_t)nc),
 	       *c = malloc(sizeof(double) * (size_t)ny);
-	sys *w = malloc(sizeof *w);
-	vbix_model *smooth = malloc(sizeof *smooth);
+	sys *copy = nu ? malloc(sizeof *copy) : NULL, *w = nu ? copy : S;
+	vbix_model *smooth = nu ? malloc(sizeof *smooth) : NULL;
 	double *x = calloc((size_t)nxp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
-	int rc = !fm->A || !fm->b || !C || !c || !w || !smooth || !x || !y || !zm ||
+	int rc = !fm->A || !fm->b || !C || !c || !w || (nu && !smooth) || !x || !y || !zm ||
 			 (mids && (!fm->Am || !fm->bm || !Zm))
 		     ? VBIX_ENOMEM
 		     : VBIX_OK;
-	if (!rc) {
-		memcpy(w, S, sizeof *S);
+	if (!rc && nu) {
+		memcpy(copy, S, sizeof *S);
 		*smooth = *S->m;
 		smooth->road = NULL;
-		w->m = smooth;
+		copy->m = smooth;
 	}
 	/* column i of P over x = (z0, u0, u1) from the unit vector e_i, and of
 	 * C over (z, u), less the constant parts p and c from zero (i = -1) */
@@ -255,7 +256,7 @@ static int map_make(const sys *S, const out_state *o, free_map *fm, double t1)
 	}
 	if (!rc)
 		rc = map_ranges(fm);
-	free(w), free(smooth), free(x), free(y), free(C), free(c), free(Zm), free(zm);
+	free(copy), free(smooth), free(x), free(y), free(C), free(c), free(Zm), free(zm);
 	return rc;
 }
 
@@ -379,6 +380,10 @@ static int map_mid(void *ctx, const out_state *o, long k, double t, double *v)
 INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_last, double t0, double dt, vbix_error *err)
 {
 	free_map fm = {0};
+	/* the state the free phase starts from: the probes may take S's */
+	double z0[2 * (NP + MAXS)], u0[2 * VEHICLE_MAX_AXLES];
+	get_z(S, z0);
+	get_road(S, u0);
 	int rc = map_make(S, o, &fm, t0 + dt);
 	const int nz = fm.nz, nu = fm.nu;
 	/* the inputs of the last three steps (each z0, u0, u1), for the middles */
@@ -390,9 +395,8 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 	}
 	free_mids fd = {&fm, {xb, xb + fm.nxp, xb + 2 * fm.nxp}, k_first, k_first - 1};
 	double *x = fd.x[k_first % 3];
-	get_z(S, x);
-	if (nu)
-		get_road(S, x + nz);
+	memcpy(x, z0, sizeof(double) * (size_t)nz);
+	memcpy(x + nz, u0, sizeof(double) * (size_t)nu);
 	int (*mid)(void *, const struct out_state *, long, double, double *) = o->mid;
 	void *mid_ctx = o->mid_ctx;
 	if (fm.Am)
