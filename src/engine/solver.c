@@ -309,9 +309,13 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	for (int a = 0; a < nmov; a++) {
 		int e = act[a];
 		const link *l = &S->lk[e];
-		for (int j = 0; j < n; j++) {
-			S->y[e][j] = (l->k + S->alpha[j] * l->c) * l->g[j] + l->c * l->v * l->h[j];
-			S->DG[e][j] = S->Dinv[j] * l->g[j];
+		/* four modes at a time (n is padded): the compiler cannot tell
+		 * that the rows written do not alias g and h */
+		const double k = l->k, c = l->c, cv = l->c * l->v;
+		for (int j = 0; j < n; j += 4) {
+			const v4 g = *(const v4u *)(l->g + j), h = *(const v4u *)(l->h + j);
+			*(v4u *)(S->y[e] + j) = (k + *(const v4u *)(S->alpha + j) * c) * g + cv * h;
+			*(v4u *)(S->DG[e] + j) = *(const v4u *)(S->Dinv + j) * g;
 		}
 	}
 	if (nmov == 1) {
