@@ -45,7 +45,7 @@ void loads_init(loads *ld, const vbix_model *m, int envelope)
 	}
 }
 
-void loads_correction(const loads *ld, const loads_forces *F, const double *q, double *dq)
+void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
 {
 	const int n = ld->n;
 	if (F->n == 0) {

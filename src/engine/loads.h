@@ -45,7 +45,7 @@ void loads_init(loads *ld, const vbix_model *m, int envelope);
 
 /* dq[j] = q_j - q_j^static for the modal coordinates q under the loads F:
  * the part of the response that the static moment does not hold. */
-void loads_correction(const loads *ld, const loads_forces *F, const double *q, double *dq);
+void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq);
 
 /* Static bending moment (N m, sagging positive) at x (m) of the loads F on
  * a simply supported span L (m), from the influence lines. */

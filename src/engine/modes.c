@@ -410,7 +410,7 @@ static int build_table(modes *md)
 	return VBIX_OK;
 }
 
-void modes_sample(const modes *md, double x, double *phi, double *dphi)
+void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi)
 {
 	const int n = md->n;
 	int s = segment_of(md, x);
@@ -423,8 +423,8 @@ void modes_sample(const modes *md, double x, double *phi, double *dphi)
 	double t = u - i, t2 = t * t, t3 = t2 * t;
 	double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h;
 	double h01 = -2 * t3 + 3 * t2, h11 = (t3 - t2) * h;
-	const double *a = md->tab + (size_t)(md->first[s] + i) * 3 * n;
-	const double *b = a + 3 * n;
+	const double *restrict a = md->tab + (size_t)(md->first[s] + i) * 3 * n;
+	const double *restrict b = a + 3 * n;
 	for (int j = 0; j < n; j++)
 		phi[j] = h00 * a[j] + h10 * a[n + j] + h01 * b[j] + h11 * b[n + j];
 	if (dphi) /* Hermite on (Phi', Phi'') */

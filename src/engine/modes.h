@@ -50,6 +50,6 @@ void modes_eval(const modes *md, int j, double x, double d[4]);
 
 /* Phi_j(x) and Phi_j'(x) for every mode from the table (cubic Hermite,
  * relative error below 1e-6); dphi may be NULL. */
-void modes_sample(const modes *md, double x, double *phi, double *dphi);
+void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi);
 
 #endif

@@ -226,10 +226,16 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	 * (Rq holds the modal force F1 known so far) with q1' = alpha q1 - pq */
 	double pq[NP], pp[NP], ps[MAXS], Rq[NP], Rs[MAXS];
 	if (exact)
-		for (int j = 0; j < n; j++) {
-			pp[j] = S->pa11[j] * S->q[j] + S->pa12[j] * S->qd[j] + S->pb0[j] * S->F[j];
-			pq[j] = S->alpha[j] * pp[j] - S->pa21[j] * S->q[j] - S->pa22[j] * S->qd[j] - S->pc0[j] * S->F[j];
-			Rq[j] = 0.0;
+		for (int j = 0; j < n; j += 4) {
+			/* four at a time: as a plain loop, GCC would clear Rq with a
+			 * slower rep stos */
+			const v4 q = *(const v4u *)(S->q + j), qd = *(const v4u *)(S->qd + j), F = *(const v4u *)(S->F + j);
+			const v4 p = *(const v4u *)(S->pa11 + j) * q + *(const v4u *)(S->pa12 + j) * qd +
+				     *(const v4u *)(S->pb0 + j) * F;
+			*(v4u *)(pp + j) = p;
+			*(v4u *)(pq + j) = *(const v4u *)(S->alpha + j) * p - *(const v4u *)(S->pa21 + j) * q -
+					   *(const v4u *)(S->pa22 + j) * qd - *(const v4u *)(S->pc0 + j) * F;
+			*(v4u *)(Rq + j) = (v4){0.0};
 		}
 	else
 		for (int j = 0; j < n; j++) {
@@ -241,7 +247,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	double sig[MAXS] = {0.0}, sigv[MAXS] = {0.0}, fk[MAXS];
 	if (exact) {
 		lumped(S, LUMPED_KNOWN, NULL, NULL, NULL, sig, sigv, ns);
-		memset(fk, 0, sizeof fk);
+		memset(fk, 0, sizeof(double) * ((ns + 3) & ~3)); /* as far as the lumped products read */
 	} else {
 		for (int i = 0; i < ns; i++) {
 			ps[i] = S->a1 * S->s[i] + S->sd[i];
