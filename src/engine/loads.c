@@ -47,24 +47,37 @@ void loads_init(loads *ld, const vbix_model *m, int envelope)
 
 void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
 {
-	const int n = ld->n;
-	if (F->n == 0) {
+	const int n = ld->n, nf = F->n;
+	const double *inv = ld->inv_kq;
+	if (nf == 0) {
 		for (int j = 0; j < n; j++)
 			dq[j] = q[j];
 		return;
 	}
-	/* q^static * Kq, the first force assigned (no clearing), then q - q^static */
+	/* q^static * Kq = sum_f P_f g_f, the forces added in their order; one
+	 * pass for the usual one or two (an axle and a TMD), else the last
+	 * force in the pass that takes q - q^static */
+	const double *g0 = F->g[0], P0 = F->f[0], *gl = F->g[nf - 1], Pl = F->f[nf - 1];
+	if (nf == 1) {
+		for (int j = 0; j < n; j++)
+			dq[j] = q[j] - P0 * g0[j] * inv[j];
+		return;
+	}
+	if (nf == 2) {
+		for (int j = 0; j < n; j++)
+			dq[j] = q[j] - (P0 * g0[j] + Pl * gl[j]) * inv[j];
+		return;
+	}
 	double qs[VBIX_MAX_MODES];
-	const double *g0 = F->g[0], P0 = F->f[0];
 	for (int j = 0; j < n; j++)
 		qs[j] = P0 * g0[j];
-	for (int f = 1; f < F->n; f++) {
+	for (int f = 1; f < nf - 1; f++) {
 		const double *g = F->g[f], P = F->f[f];
 		for (int j = 0; j < n; j++)
 			qs[j] += P * g[j];
 	}
 	for (int j = 0; j < n; j++)
-		dq[j] = q[j] - qs[j] * ld->inv_kq[j];
+		dq[j] = q[j] - (qs[j] + Pl * gl[j]) * inv[j];
 }
 
 /* The static moment and shear at x of the loads F on a span L, one pass. */
