@@ -364,8 +364,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	}
 	if (na && solve_small(na, cap, rhs))
 		return VBIX_ENUMERIC;
-	double qn[NP];
-	memcpy(qn, u, sizeof(double) * n);
+	double *qn = u; /* q1 = u - sum_a DG_a rhs_a, in place */
 	for (int a = 0; a < na; a++) {
 		const double *dg = S->DG[act[a]];
 		for (int j = 0; j < n; j++)
