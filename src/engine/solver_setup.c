@@ -6,7 +6,6 @@
 #include "solver_sys.h"
 
 #include <math.h>
-#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,45 +53,9 @@ static int lumped_exact(sys *S, double dt)
 	return 0;
 }
 
-/* Clears S for ns lumped DOFs and nl links: all of it but the rows that
- * the step never reads of the big matrices (the lumped blocks are read in
- * their first ns rows, some in chunks of MAXS rows; the links' modal rows
- * in the first nl): a third of its 110 KB for a quarter car and a TMD. */
-static void clear_sys(sys *S, int ns, int nl)
-{
-#define PART(f, chunks, rows) {offsetof(sys, f), sizeof S->f, chunks, (size_t)(rows) * sizeof S->f[0]}
-	const struct {
-		size_t off, size;
-		int chunks;
-		size_t used; /* bytes at the start of each chunk */
-	} part[] = {
-		PART(Lss, 1, ns),  PART(Lsv, 1, ns),  PART(L0s, 1, ns),  PART(L1s, 1, ns),  PART(Lvs, 1, ns),
-		PART(Lvv, 1, ns),  PART(L0v, 1, ns),  PART(L1v, 1, ns),  PART(Kt, 1, ns),   PART(Ct, 1, ns),
-		PART(Minv, 1, ns), PART(LaT, 3, ns),  PART(L1T, 1, ns),  PART(RT, 2, ns),   PART(MinvT, 1, ns),
-		PART(Cs, 1, ns),   PART(Einv, 1, ns), PART(gbuf, 1, nl), PART(hbuf, 1, nl), PART(y, 1, nl),
-		PART(W, 1, nl),    PART(DG, 1, nl),   PART(hLss, 1, ns), PART(hLsv, 1, ns), PART(hL0s, 1, ns),
-		PART(hL1s, 1, ns), PART(hLvs, 1, ns), PART(hLvv, 1, ns), PART(hL0v, 1, ns), PART(hL1v, 1, ns),
-	};
-#undef PART
-	char *b = (char *)S;
-	size_t at = 0;
-	for (size_t i = 0; i < sizeof part / sizeof part[0]; i++) {
-		if (part[i].off < at) { /* not in the order of sys: all of it */
-			memset(S, 0, sizeof *S);
-			return;
-		}
-		memset(b + at, 0, part[i].off - at);
-		for (int c = 0; c < part[i].chunks; c++)
-			memset(b + part[i].off + c * (part[i].size / part[i].chunks), 0, part[i].used);
-		at = part[i].off + part[i].size;
-	}
-	memset(b + at, 0, sizeof *S - at);
-}
-
 int solver_setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_error *err)
 {
-	const int ntmd = with_tmd ? m->ntmd : 0;
-	clear_sys(S, m->veh.ndof + ntmd, m->veh.naxles + ntmd);
+	memset(S, 0, sizeof *S);
 	S->m = m;
 	S->n = m->n;
 	S->np = (m->n + 3) & ~3;
@@ -128,7 +91,7 @@ int solver_setup(sys *S, const vbix_model *m, int with_tmd, double dt, vbix_erro
 
 	const vehicle_desc *v = &m->veh;
 	S->nv = v->ndof;
-	S->ntmd = ntmd;
+	S->ntmd = with_tmd ? m->ntmd : 0;
 	S->ns = S->nv + S->ntmd;
 	double E[MAXS][MAXS] = {{0}};
 	S->mdiag = v->mass_diagonal;
