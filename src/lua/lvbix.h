@@ -136,6 +136,8 @@ void vbl_push_history(lua_State *L, const vbix_history *h, size_t every);
 
 /* The model at idx; an error if it is not one or was closed. */
 vbl_model *vbl_check_model(lua_State *L, int idx);
+/* Integration steps of one case of m, plus one (the sandbox's cost unit). */
+double vbl_case_steps(const vbix_model *m);
 /* vbix.model(...) and the metatable with the methods. */
 int vbl_model_new(lua_State *L);
 void vbl_model_register(lua_State *L);

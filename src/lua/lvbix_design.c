@@ -159,9 +159,7 @@ static int design(lua_State *L, const vbl_model *lm, int t)
 	/* the budget: every passage of the grid and of the polls allowed, each
 	 * about as long as the model's run with and without the TMDs */
 	const vbix_model *m = lm->m;
-	long n_passage, n_total;
-	vbix_model_steps(m, &n_passage, &n_total);
-	double steps = n_total > 0 ? (double)n_total + 1 : 1;
+	double steps = vbl_case_steps(m);
 	double scen = o.ndepth * (o.nspeed ? o.nspeed : 1) * (o.nseed > 1 ? o.nseed : 1);
 	double designs = 1 + (double)o.nu.n * o.zeta.n * (lm->p.tmd_count > 1 ? o.beta.n : 1) + 6.0 * o.max_iter;
 	sandbox_charge(L, designs * scen * steps * 2, FNAME);

@@ -25,8 +25,7 @@ vbl_model *vbl_check_model(lua_State *L, int idx)
 	return lm;
 }
 
-/* Integration steps of one case of m. */
-static double case_steps(const vbix_model *m)
+double vbl_case_steps(const vbix_model *m)
 {
 	long n_passage, n_total;
 	vbix_model_steps(m, &n_passage, &n_total);
@@ -426,7 +425,7 @@ static int m_run(lua_State *L)
 	vbix_history_opts ho;
 	if (a.hist)
 		history_opts(L, m, 2, 1, a.every, &ho, "run");
-	sandbox_charge(L, VBL_STEP_COST * case_steps(m) * ncases, "run");
+	sandbox_charge(L, VBL_STEP_COST * vbl_case_steps(m) * ncases, "run");
 	vbix_run_result r;
 	vbix_error err;
 	vbix_error_clear(&err);
@@ -459,7 +458,7 @@ static int m_simulate(lua_State *L)
 	vbix_history_opts ho;
 	if (a.hist)
 		history_opts(L, m, 1, with_tmd, a.every, &ho, "simulate");
-	sandbox_charge(L, VBL_STEP_COST * case_steps(m), "simulate");
+	sandbox_charge(L, VBL_STEP_COST * vbl_case_steps(m), "simulate");
 	vbix_case_result res;
 	vbix_error err;
 	vbix_error_clear(&err);
@@ -507,7 +506,7 @@ static int m_envelope(lua_State *L)
 {
 	const vbix_model *m = vbl_check_model(L, 1)->m;
 	vbl_guard(L, vbl_ctx_of(L));
-	sandbox_charge(L, VBL_STEP_COST * case_steps(m) * (1 + (vbix_model_ntmd(m) > 0)), "envelope");
+	sandbox_charge(L, VBL_STEP_COST * vbl_case_steps(m) * (1 + (vbix_model_ntmd(m) > 0)), "envelope");
 	vbix_envelope *env = lua_newuserdatauv(L, 2 * sizeof *env, 0); /* collected on an error */
 	const vbix_history_opts o0 = {.envelope = &env[0]}, o1 = {.envelope = &env[1]};
 	vbix_run_result r;

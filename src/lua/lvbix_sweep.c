@@ -278,9 +278,7 @@ int vbl_sweep(lua_State *L)
 	for (int a = 0; a < s->naxes; a++)
 		points *= s->axes[a].n;
 	const vbix_model *m = lm->m;
-	long n_passage, n_total;
-	vbix_model_steps(m, &n_passage, &n_total);
-	double steps = n_total > 0 ? (double)n_total + 1 : 1;
+	double steps = vbl_case_steps(m);
 	sandbox_charge(L, points * steps * (1 + (vbix_model_ntmd(m) > 0)), "sweep");
 
 	size_t nrows = 0;
