@@ -273,15 +273,15 @@ static int choose_dt(vbix_model *m, vbix_error *err)
 	}
 	p->dt = m->dt;
 	m->mid_refine = exact && m->dt > (1 + 1e-9) / (FREE_SAMPLE_STEPS * sample_frequency(m, passage));
+	/* on a rough road the vehicle's middles would need the road there, which the
+	 * free phase's map does not carry (solver_free.c) */
+	m->mid_free = m->mid_refine && !m->road;
 	if (!given && !exact)
 		choose_dt_free(m);
-	else if (!given && !(m->mid_refine && !m->road))
+	else if (!given && !m->mid_free)
 		exact_dt_free(m, passage);
 	else
 		m->dt_free = m->dt; /* the user's step, or the passage's refined between samples */
-	/* on a rough road the vehicle's middles would need the road there, which the
-	 * free phase's map does not carry (solver_free.c) */
-	m->mid_free = m->mid_refine && !m->road && m->dt_free == m->dt;
 	return VBIX_OK;
 }
 

@@ -166,7 +166,7 @@ static inline void out_refine(out_state *o, const out_sample *s, int in_passage)
 	if (o->nback >= 2) {
 		const int ph = o->back_phase;
 		/* within one phase: the candidate at the passage's last sample keeps the samples' parabola */
-		int mids = o->mid && (ph ? in_passage && in_passage != 3 : o->mid_free && !in_passage) &&
+		int mids = o->mid && (ph ? in_passage : o->mid_free && !in_passage) &&
 			   fabs(h2 - o->back_h) <= 1e-9 * h2;
 		const double near = mids ? OUT_NEAR_MIDS : OUT_NEAR_SAMPLES;
 		const double *pk = ph ? res->passage.v : res->free.v;
