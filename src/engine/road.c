@@ -10,6 +10,7 @@
 #define MIN_LINES 1024
 
 struct road_surface {
+	road_grid grid; /* a copy of the uniform table's fields below (finish_grid) */
 	road_info info;
 	size_t n;              /* table points; 0 = smooth */
 	double *h;             /* elevations, m, positive up */
@@ -162,8 +163,24 @@ double road_elevation(const road_surface *road, double x)
 	return road->h[k] + t * (road->h[k + 1] - road->h[k]);
 }
 
+const road_grid *road_grid_of(const road_surface *road)
+{
+	return road ? &road->grid : NULL;
+}
+
+/* Sets r's grid from its table once it is built. */
+static void finish_grid(road_surface *r)
+{
+	r->grid = (road_grid){0};
+	if (r->x || r->n < 2)
+		return;
+	r->grid = (road_grid){.h = r->h, .x0 = r->x0, .dx = r->dx, .inv_dx = r->inv_dx, .u_end = (double)(r->n - 1)};
+}
+
 void road_at(const road_surface *road, double x, double *r, double *dr_dx)
 {
+	if (road && road_grid_at(&road->grid, x, r, dr_dx))
+		return;
 	*r = 0.0;
 	*dr_dx = 0.0;
 	if (!road || road->n == 0)
@@ -452,6 +469,7 @@ int road_new_iso(const road_iso_spec *s, double x_lo, double x_hi, road_surface 
 	in->x_hi = r->x0 + (double)(r->n - 1) * dx;
 	in->dx = dx;
 	in->points = r->n;
+	finish_grid(r);
 	*out = r;
 	return VBIX_OK;
 }
@@ -534,6 +552,7 @@ int road_new_points(const double *x, const double *elevation, size_t n, double p
 		in->dx = dx;
 		in->points = count;
 	}
+	finish_grid(r);
 	*out = r;
 	return VBIX_OK;
 }

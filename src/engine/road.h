@@ -105,6 +105,33 @@ double road_elevation(const road_surface *road, double x);
  * 0 beyond the table). Zero for road = NULL. */
 void road_at(const road_surface *road, double x, double *r, double *dr_dx);
 
+/* A road's table when it is uniform (elevations h at x0 + k dx, m), for
+ * road_grid_at: what the solver evaluates several times a step. */
+typedef struct {
+	const double *h;
+	double x0, dx, inv_dx;
+	double u_end; /* n - 1 for a uniform table of n points, else 0 */
+} road_grid;
+
+/* The uniform table of road (u_end 0 when it has none: the smooth road,
+ * points used as given); NULL for road = NULL. */
+const road_grid *road_grid_of(const road_surface *road);
+
+/* road_at inside a uniform table, inline: 1 with r and dr_dx set as
+ * road_at sets them, 0 (nothing set) where x is outside [x_0, x_n-1) or
+ * NaN or the table is not uniform. */
+static inline int road_grid_at(const road_grid *g, double x, double *r, double *dr_dx)
+{
+	const double u = (x - g->x0) * g->inv_dx;
+	if (!(u >= 0.0 && u < g->u_end))
+		return 0;
+	const long k = (long)u; /* u < n - 1 < 2^23: a signed conversion is one instruction */
+	const double t = u - (double)k, h0 = g->h[k], dh = g->h[k + 1] - h0;
+	*r = -(h0 + t * dh);
+	*dr_dx = -dh / g->dx;
+	return 1;
+}
+
 /* Describes road (all zero for NULL). */
 void road_describe(const road_surface *road, road_info *info);
 

@@ -49,6 +49,7 @@ void solver_place_axles(sys *S, double t)
 	vehicle_motion(p->x0, p->v0, p->acc, &m->kin, t, &x, &v);
 	S->x_ref = x;
 	S->v_ref = v;
+	const road_grid *rg = m->road ? road_grid_of(m->road) : NULL;
 	for (int e = 0; e < S->nax; e++) {
 		link *l = &S->lk[e];
 		const double xa = x - l->d;
@@ -56,9 +57,10 @@ void solver_place_axles(sys *S, double t)
 		l->x = xa;
 		l->on_beam = xa >= 0.0 && xa <= p->L;
 		l->v = p->convective ? v : 0.0;
-		if (m->road) {
+		if (rg) {
 			double drdx;
-			road_at(m->road, xa, &l->r, &drdx);
+			if (!road_grid_at(rg, xa, &l->r, &drdx))
+				road_at(m->road, xa, &l->r, &drdx);
 			l->rd = v * drdx;
 		}
 		if (l->on_beam) {
