@@ -17,6 +17,52 @@ int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS])
 	return dense_invert(n, MAXS, &a[0][0], &inv[0][0], MAXS);
 }
 
+/* dense_solve for a fixed n (a, b destroyed, x into b; 0 on success):
+ * Gaussian elimination with partial pivoting, each row scaled by its
+ * pivot's reciprocal; with n a constant the loops unroll. */
+static inline __attribute__((always_inline)) int solve_n(double a[MAXL][MAXL], double *b, const int n)
+{
+	double inv[MAXL];
+	#pragma GCC unroll 8
+	for (int c = 0; c < n; c++) {
+		int p = c;
+		double big = fabs(a[c][c]);
+		#pragma GCC unroll 8
+		for (int r = c + 1; r < n; r++)
+			if (fabs(a[r][c]) > big)
+				big = fabs(a[r][c]), p = r;
+		if (!(big > 0))
+			return 1;
+		if (p != c) {
+			#pragma GCC unroll 8
+			for (int j = c; j < n; j++) {
+				const double t = a[c][j];
+				a[c][j] = a[p][j], a[p][j] = t;
+			}
+			const double t = b[c];
+			b[c] = b[p], b[p] = t;
+		}
+		inv[c] = 1.0 / a[c][c];
+		#pragma GCC unroll 8
+		for (int r = c + 1; r < n; r++) {
+			const double f = a[r][c] * inv[c];
+			#pragma GCC unroll 8
+			for (int j = c + 1; j < n; j++)
+				a[r][j] -= f * a[c][j];
+			b[r] -= f * b[c];
+		}
+	}
+	#pragma GCC unroll 8
+	for (int r = n - 1; r >= 0; r--) {
+		double t = b[r];
+		#pragma GCC unroll 8
+		for (int j = r + 1; j < n; j++)
+			t -= a[r][j] * b[j];
+		b[r] = t * inv[r];
+	}
+	return 0;
+}
+
 /* Solves the small dense system a x = b (a, b destroyed); 0 on success. */
 static int solve_small(int n, double a[MAXL][MAXL], double *b)
 {
@@ -38,7 +84,22 @@ static int solve_small(int n, double a[MAXL][MAXL], double *b)
 		return 0;
 	}
 general:
-	return dense_solve(n, MAXL, &a[0][0], b);
+	switch (n) { /* the truck's five axles, with or without TMDs */
+	case 2:
+		return solve_n(a, b, 2);
+	case 3:
+		return solve_n(a, b, 3);
+	case 4:
+		return solve_n(a, b, 4);
+	case 5:
+		return solve_n(a, b, 5);
+	case 6:
+		return solve_n(a, b, 6);
+	case 7:
+		return solve_n(a, b, 7);
+	default:
+		return dense_solve(n, MAXL, &a[0][0], b);
+	}
 }
 
 void solver_place_axles(sys *S, double t)
