@@ -393,18 +393,21 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 		for (int j = 0; j < n; j++)
 			S->W[e][j] = z * S->y[e][j];
 	} else {
-		/* row by row of y, so that the loop over the modes is the inner one */
+		/* row by row of y, the row's sums held in registers (n / 4
+		 * vectors) until it is complete */
 		for (int a = 0; a < nmov; a++) {
 			int e = act[a];
-			double *w = S->W[e];
+			v4 w[NP / 4];
 			const double z0 = S->Z[e][act[0]], *y0 = S->y[act[0]];
-			for (int j = 0; j < n; j++)
-				w[j] = z0 * y0[j];
+			for (int g = 0; g < n / 4; g++)
+				w[g] = z0 * *(const v4u *)(y0 + 4 * g);
 			for (int b = 1; b < nmov; b++) {
 				const double z = S->Z[e][act[b]], *yb = S->y[act[b]];
-				for (int j = 0; j < n; j++)
-					w[j] += z * yb[j];
+				for (int g = 0; g < n / 4; g++)
+					w[g] += z * *(const v4u *)(yb + 4 * g);
 			}
+			for (int g = 0; g < n / 4; g++)
+				*(v4u *)(S->W[e] + 4 * g) = w[g];
 		}
 	}
 
