@@ -39,7 +39,7 @@ static void test_intact(void)
 		CHECK_CLOSE(modes_omega(md, j), w, 1e-11, 0, "intact omega_%d", j + 1);
 		CHECK_CLOSE(modes_K(md, j), L / 2, 1e-10, 0, "intact K_%d = L/2", j + 1);
 		for (double x = 0.7; x < L; x += 6.1) {
-			double d[4], phi[50], dphi[50];
+			double d[4], phi[MODES_PAD(50)], dphi[MODES_PAD(50)];
 			modes_eval(md, j, x, d);
 			double k = (j + 1) * M_PI / L;
 			CHECK_CLOSE(d[0], sin(k * x), 0, 1e-9, "intact Phi_%d(%g)", j + 1, x);

@@ -15,7 +15,7 @@
 struct modes {
 	atomic_int refs; /* holders: modes_free releases at the last */
 	modes_beam beam; /* what was computed, for modes_match */
-	int n, nseg;
+	int n, np, nseg; /* np: n rounded up to a multiple of 4 */
 	double L, EI, m;
 	double xs[MODES_MAX_SEG + 1];
 	double *lambda, *omega, *K;
@@ -24,8 +24,21 @@ struct modes {
 	int nint[MODES_MAX_SEG], first[MODES_MAX_SEG];
 	double hs[MODES_MAX_SEG];
 	int nnodes;
-	double *tab; /* tab[(node * 3 + k) * n + j], k = Phi, Phi', Phi'' */
+	double *tab; /* tab[(node * 3 + k) * np + j], k = Phi, Phi', Phi'', zeros beyond n */
 };
+
+/* for AVX2 where the processor has it, as the solver's step (solver_sys.h,
+ * SOLVER_HOT), but without fused multiply-adds: the same bits as the
+ * baseline's */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11
+#define MODES_HOT __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("fp-contract=off")))
+#else
+#define MODES_HOT
+#endif
+
+/* four doubles side by side at any double's address (GCC vector extension) */
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+typedef double v4u __attribute__((vector_size(4 * sizeof(double)), may_alias, aligned(sizeof(double))));
 
 typedef struct {
 	int nseg;
@@ -377,7 +390,8 @@ static int build_table(modes *md)
 		nodes += ni + 1;
 	}
 	md->nnodes = nodes;
-	md->tab = malloc(sizeof(double) * (size_t)nodes * 3 * n);
+	const int np = md->np;
+	md->tab = calloc((size_t)nodes * 3 * np, sizeof(double));
 	if (!md->tab)
 		return VBIX_ENOMEM;
 	for (int s = 0; s < md->nseg; s++) {
@@ -393,12 +407,12 @@ static int build_table(modes *md)
 				if (i == md->nint[s]) { /* land exactly on the far end */
 					sn = sin(l * len), cs = cos(l * len), e1 = exp(-l * len), e2 = 1.0;
 				}
-				double *row = md->tab + (size_t)(md->first[s] + i) * 3 * n;
+				double *row = md->tab + (size_t)(md->first[s] + i) * 3 * np;
 				double as = c[0] * sn, ac = c[0] * cs, bs = c[1] * sn, bc = c[1] * cs;
 				double ce = c[2] * e1, de = c[3] * e2;
 				row[j] = as + bc + ce + de;
-				row[n + j] = l * (ac - bs - ce + de);
-				row[2 * n + j] = l * l * (-as - bc + ce + de);
+				row[np + j] = l * (ac - bs - ce + de);
+				row[2 * np + j] = l * l * (-as - bc + ce + de);
 				double sn2 = sn * cr + cs * sr;
 				cs = cs * cr - sn * sr;
 				sn = sn2;
@@ -410,9 +424,21 @@ static int build_table(modes *md)
 	return VBIX_OK;
 }
 
-void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi)
+/* out[0..np) = h[0] a + h[1] a' + h[2] b + h[3] b', four modes at a time
+ * over the table's padded rows (a' = a + np, b' = b + np). */
+static inline __attribute__((always_inline)) void hermite(int np, const double *a, const double *b, const double h[4],
+							   double *restrict out)
 {
-	const int n = md->n;
+	const v4 h00 = {h[0], h[0], h[0], h[0]}, h10 = {h[1], h[1], h[1], h[1]};
+	const v4 h01 = {h[2], h[2], h[2], h[2]}, h11 = {h[3], h[3], h[3], h[3]};
+	for (int j = 0; j < np; j += 4)
+		*(v4u *)(out + j) = h00 * *(const v4u *)(a + j) + h10 * *(const v4u *)(a + np + j) +
+				    h01 * *(const v4u *)(b + j) + h11 * *(const v4u *)(b + np + j);
+}
+
+MODES_HOT void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi)
+{
+	const int np = md->np;
 	int s = segment_of(md, x);
 	double h = md->hs[s], u = (x - md->xs[s]) / h;
 	int i = (int)u;
@@ -421,15 +447,12 @@ void modes_sample(const modes *md, double x, double *restrict phi, double *restr
 	if (i >= md->nint[s])
 		i = md->nint[s] - 1;
 	double t = u - i, t2 = t * t, t3 = t2 * t;
-	double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h;
-	double h01 = -2 * t3 + 3 * t2, h11 = (t3 - t2) * h;
-	const double *restrict a = md->tab + (size_t)(md->first[s] + i) * 3 * n;
-	const double *restrict b = a + 3 * n;
-	for (int j = 0; j < n; j++)
-		phi[j] = h00 * a[j] + h10 * a[n + j] + h01 * b[j] + h11 * b[n + j];
+	const double hc[4] = {2 * t3 - 3 * t2 + 1, (t3 - 2 * t2 + t) * h, -2 * t3 + 3 * t2, (t3 - t2) * h};
+	const double *a = md->tab + (size_t)(md->first[s] + i) * 3 * np;
+	const double *b = a + 3 * np;
+	hermite(np, a, b, hc, phi);
 	if (dphi) /* Hermite on (Phi', Phi'') */
-		for (int j = 0; j < n; j++)
-			dphi[j] = h00 * a[n + j] + h10 * a[2 * n + j] + h01 * b[n + j] + h11 * b[2 * n + j];
+		hermite(np, a + np, b + np, hc, dphi);
 }
 
 void modes_free(modes *md)
@@ -460,6 +483,7 @@ int modes_compute(const modes_beam *beam, int n, modes **out, vbix_error *err)
 	atomic_init(&md->refs, 1);
 	md->beam = *beam;
 	md->n = n;
+	md->np = MODES_PAD(n);
 	md->nseg = lo.nseg;
 	md->L = beam->L;
 	md->EI = beam->EI;

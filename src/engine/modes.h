@@ -49,7 +49,9 @@ double modes_K(const modes *md, int j);
 void modes_eval(const modes *md, int j, double x, double d[4]);
 
 /* Phi_j(x) and Phi_j'(x) for every mode from the table (cubic Hermite,
- * relative error below 1e-6); dphi may be NULL. */
+ * relative error below 1e-6); dphi may be NULL. Both hold MODES_PAD(n)
+ * values, zeros beyond n (four modes at a time). */
+#define MODES_PAD(n) (((n) + 3) & ~3)
 void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi);
 
 #endif

@@ -54,7 +54,7 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 			double q[VBIX_MAX_MODES];
 			for (int j = 0; j < n; j++)
 				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
-			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][VBIX_MAX_MODES];
+			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][NP];
 			const double *fg[MAXL];
 			int nf = 0, self = -1;
 			for (int a = 0; a < S->nax; a++) {
