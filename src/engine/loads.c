@@ -4,9 +4,10 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "hot.h"
 #include "model_internal.h"
 
-/* -E I Phi_j'' and -E I Phi_j''' of every mode at x. */
+/* -E I Phi_j'' and -E I Phi_j''' of every mode at x, zeros in the padding. */
 static void section_shapes(const vbix_model *m, double x, double *b2, double *b3)
 {
 	const double EI = m->p.E * m->p.I;
@@ -16,6 +17,8 @@ static void section_shapes(const vbix_model *m, double x, double *b2, double *b3
 		b2[j] = -EI * d[2];
 		b3[j] = -EI * d[3];
 	}
+	for (int j = m->n; j < MODES_PAD(m->n); j++)
+		b2[j] = b3[j] = 0.0;
 }
 
 void loads_init(loads *ld, const vbix_model *m, int envelope)
@@ -24,6 +27,7 @@ void loads_init(loads *ld, const vbix_model *m, int envelope)
 	ld->nenv = 0;
 	const vbix_params *p = &m->p;
 	ld->n = m->n;
+	ld->np = MODES_PAD(m->n);
 	ld->L = p->L;
 	const double mass = p->rho * p->A;
 	for (int j = 0; j < m->n; j++) {
@@ -45,9 +49,9 @@ void loads_init(loads *ld, const vbix_model *m, int envelope)
 	}
 }
 
-void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
+HOT_SAME_BITS void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
 {
-	const int n = ld->n, nf = F->n;
+	const int n = ld->np, nf = F->n; /* element-wise: the padding too */
 	const double *inv = ld->inv_kq;
 	if (nf == 0) {
 		for (int j = 0; j < n; j++)
@@ -68,7 +72,7 @@ void loads_correction(const loads *ld, const loads_forces *F, const double *rest
 			dq[j] = q[j] - (P0 * g0[j] + Pl * gl[j]) * inv[j];
 		return;
 	}
-	double qs[VBIX_MAX_MODES];
+	double qs[LOADS_NP];
 	for (int j = 0; j < n; j++)
 		qs[j] = P0 * g0[j];
 	for (int f = 1; f < nf - 1; f++) {
@@ -122,25 +126,29 @@ double loads_static_shear(double L, const loads_forces *F, double x)
 	return s / L;
 }
 
-/* sum_j b2[j] dq[j] and sum_j b3[j] dq[j] in one pass (vectorised). */
-static void modal(int n, const double *restrict b2, const double *restrict b3, const double *restrict dq, double *M,
+/* sum_j b2[j] dq[j] and sum_j b3[j] dq[j] in one pass over np (padded),
+ * in two lanes of even and odd terms added at the end: the order of the
+ * baseline build's vectorised loop over n (the same bits). */
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+typedef double v2u __attribute__((vector_size(2 * sizeof(double)), may_alias, aligned(sizeof(double))));
+static void modal(int np, const double *restrict b2, const double *restrict b3, const double *restrict dq, double *M,
 		  double *V)
 {
-	double m = 0.0, v = 0.0;
-#pragma omp simd reduction(+ : m, v)
-	for (int j = 0; j < n; j++) {
-		m += b2[j] * dq[j];
-		v += b3[j] * dq[j];
+	v2 m = {0.0, 0.0}, v = {0.0, 0.0};
+	for (int j = 0; j < np; j += 2) {
+		const v2 d = *(const v2u *)(dq + j);
+		m += *(const v2u *)(b2 + j) * d;
+		v += *(const v2u *)(b3 + j) * d;
 	}
-	*M = m;
-	*V = v;
+	*M = m[1] + (0.0 + m[0]);
+	*V = v[1] + (0.0 + v[0]);
 }
 
 void loads_section(const loads *ld, const loads_forces *F, const double *dq, int k, double *M, double *V)
 {
 	double ms, vs, md, vd;
 	static_effects(ld->L, F, ld->xs[k], &ms, &vs);
-	modal(ld->n, ld->b2[k], ld->b3[k], dq, &md, &vd);
+	modal(ld->np, ld->b2[k], ld->b3[k], dq, &md, &vd);
 	*M = ms + md;
 	*V = vs + vd;
 }
@@ -149,7 +157,7 @@ void loads_envelope_point(const loads *ld, const loads_forces *F, const double *
 {
 	double ms, vs, md, vd;
 	static_effects(ld->L, F, ld->ex[i], &ms, &vs);
-	modal(ld->n, ld->eb2[i], ld->eb3[i], dq, &md, &vd);
+	modal(ld->np, ld->eb2[i], ld->eb3[i], dq, &md, &vd);
 	*M = ms + md;
 	*V = vs + vd;
 }

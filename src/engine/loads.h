@@ -11,24 +11,28 @@
 #ifndef VBIX_LOADS_H
 #define VBIX_LOADS_H
 
+#include "modes.h"
 #include "vbix.h"
+
+/* per-mode arrays hold the modes padded with zeros to a multiple of 4 */
+#define LOADS_NP MODES_PAD(VBIX_MAX_MODES)
 
 /* The sections where the load effects are wanted, with the mode shapes'
  * curvature and its derivative there, scaled by -E I. */
 typedef struct {
-	int n;                         /* modes */
+	int n, np;                     /* modes, and padded to a multiple of 4 */
 	double L;                      /* m */
-	double inv_kq[VBIX_MAX_MODES]; /* 1 / Kq_j, 1/(N/m) */
+	double inv_kq[LOADS_NP]; /* 1 / Kq_j, 1/(N/m) */
 	/* section 0 is sim.x_obs, then one per crack (p.crack[] order) */
 	int nsec;
 	double xs[1 + VBIX_MAX_CRACKS];
-	double b2[1 + VBIX_MAX_CRACKS][VBIX_MAX_MODES]; /* -E I Phi_j'', N m per unit q */
-	double b3[1 + VBIX_MAX_CRACKS][VBIX_MAX_MODES]; /* -E I Phi_j''', N per unit q */
+	double b2[1 + VBIX_MAX_CRACKS][LOADS_NP]; /* -E I Phi_j'', N m per unit q */
+	double b3[1 + VBIX_MAX_CRACKS][LOADS_NP]; /* -E I Phi_j''', N per unit q */
 	/* the envelope's sections, x = i L / (nenv - 1); nenv = 0: none */
 	int nenv;
 	double ex[VBIX_MAX_ENVELOPE];
-	double eb2[VBIX_MAX_ENVELOPE][VBIX_MAX_MODES];
-	double eb3[VBIX_MAX_ENVELOPE][VBIX_MAX_MODES];
+	double eb2[VBIX_MAX_ENVELOPE][LOADS_NP];
+	double eb3[VBIX_MAX_ENVELOPE][LOADS_NP];
 } loads;
 
 /* The loads acting on the beam at one instant. */
@@ -36,7 +40,7 @@ typedef struct {
 	int n;                  /* forces */
 	const double *x;        /* m, where each acts (on the span) */
 	const double *f;        /* N, downward */
-	const double *const *g; /* Phi_j(x), one vector of modes per force */
+	const double *const *g; /* Phi_j(x), one vector of modes per force (padded) */
 } loads_forces;
 
 /* Precomputes the sections of model m: sim.x_obs, its cracks and, when
@@ -44,7 +48,8 @@ typedef struct {
 void loads_init(loads *ld, const vbix_model *m, int envelope);
 
 /* dq[j] = q_j - q_j^static for the modal coordinates q under the loads F:
- * the part of the response that the static moment does not hold. */
+ * the part of the response that the static moment does not hold; q, dq
+ * and the forces' vectors padded (zeros beyond n, LOADS_NP at most). */
 void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq);
 
 /* Static bending moment (N m, sagging positive) at x (m) of the loads F on

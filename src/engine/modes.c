@@ -4,6 +4,8 @@
  * well conditioned up to mode 50 (the sinh/cosh form of the paper does not). */
 #include "modes.h"
 
+#include "hot.h"
+
 #include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -26,15 +28,6 @@ struct modes {
 	int nnodes;
 	double *tab; /* tab[(node * 3 + k) * np + j], k = Phi, Phi', Phi'', zeros beyond n */
 };
-
-/* for AVX2 where the processor has it, as the solver's step (solver_sys.h,
- * SOLVER_HOT), but without fused multiply-adds: the same bits as the
- * baseline's */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11
-#define MODES_HOT __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("fp-contract=off")))
-#else
-#define MODES_HOT
-#endif
 
 /* four doubles side by side at any double's address (GCC vector extension) */
 typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
@@ -436,7 +429,7 @@ static inline __attribute__((always_inline)) void hermite(int np, const double *
 				    h01 * *(const v4u *)(b + j) + h11 * *(const v4u *)(b + np + j);
 }
 
-MODES_HOT void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi)
+HOT_SAME_BITS void modes_sample(const modes *md, double x, double *restrict phi, double *restrict dphi)
 {
 	const int np = md->np;
 	int s = segment_of(md, x);

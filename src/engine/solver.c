@@ -559,8 +559,11 @@ double solver_link_force(const sys *S, int e)
 		return l->load;
 	double w = 0.0, wd = 0.0;
 	if (l->on_beam) {
-		w = dot(S->n, l->g, S->q);
-		wd = dot(S->n, l->g, S->qd) + l->v * dot(S->n, l->h, S->q);
+		double d[2];
+		dot_pair(S->np, l->g, S->q, S->qd, d);
+		w = d[0], wd = d[1];
+		if (l->v != 0.0) /* the convective term */
+			wd += l->v * dot(S->n, l->h, S->q);
 	}
 	return l->load + l->k * (S->s[l->dof] - w - l->r) + l->c * (S->sd[l->dof] - wd - l->rd);
 }

@@ -96,7 +96,7 @@ void out_load_values(const out_state *o, const out_sample *s, double *vals)
 {
 	const loads *ld = &o->ld;
 	const loads_forces F = {s->nforce, s->force_x, s->force, s->force_g};
-	double dq[VBIX_MAX_MODES];
+	double dq[LOADS_NP];
 	loads_correction(ld, &F, s->q, dq);
 	for (int c = 0; c < ld->nsec; c++)
 		loads_section(ld, &F, dq, c, &vals[2 * c], &vals[2 * c + 1]);

@@ -29,7 +29,7 @@ typedef struct {
 	const double *tmd_disp; /* ntmd TMD displacements, m */
 	const double *stroke;   /* ntmd strokes z_i - w(x_i), m */
 	int nmodes;
-	const double *phi_obs, *q; /* mode contributions phi_obs[j] q[j], m */
+	const double *phi_obs, *q; /* mode contributions phi_obs[j] q[j], m (q padded for the load effects) */
 	/* the loads on the beam this step, for the load effects: the axles on
 	 * the span, then the TMDs */
 	int nforce;

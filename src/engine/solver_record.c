@@ -39,7 +39,6 @@ static double axle_force(const sys *S, int e)
 static void cross_sections(sys *S, out_state *o, double t, const double *fa, const double *ftmd)
 {
 	const loads *ld = &o->ld;
-	const int n = S->n;
 	for (int c = 0; c < ld->nsec; c++) {
 		const double xs = ld->xs[c];
 		for (int e = 0; e < S->nax; e++) {
@@ -51,8 +50,8 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 			const double th2 = th * th, th3 = th2 * th;
 			const double h00 = 2 * th3 - 3 * th2 + 1, h10 = (th3 - 2 * th2 + th) * h;
 			const double h01 = -2 * th3 + 3 * th2, h11 = (th3 - th2) * h;
-			double q[VBIX_MAX_MODES];
-			for (int j = 0; j < n; j++)
+			double q[NP];
+			for (int j = 0; j < S->np; j++)
 				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
 			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][NP];
 			const double *fg[MAXL];
@@ -80,7 +79,7 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 				fg[nf++] = S->lk[S->nax + i].g;
 			}
 			const loads_forces F = {nf, fx, ff, fg};
-			double dq[VBIX_MAX_MODES];
+			double dq[NP];
 			loads_correction(ld, &F, q, dq);
 			for (int side = 0; side < 2; side++) {
 				/* the axle right of the section (the shear left of it), then left */
@@ -94,8 +93,8 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 /* Keeps what cross_sections needs of this sample. */
 INLINE_COPIES static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
 {
-	for (int j = 0; j < S->n; j++)
-		S->prev_q[j] = S->q[j], S->prev_qd[j] = S->qd[j];
+	for (int j = 0; j < S->np; j += 4)
+		*(v4u *)(S->prev_q + j) = *(const v4u *)(S->q + j), *(v4u *)(S->prev_qd + j) = *(const v4u *)(S->qd + j);
 	for (int e = 0; e < S->nax; e++)
 		S->prev_fa[e] = fa[e], S->prev_x[e] = S->lk[e].x;
 	for (int i = 0; i < S->ntmd; i++)
@@ -141,7 +140,7 @@ void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, doub
 	for (int i = 0; i < S->ntmd; i++) {
 		const link *l = &S->lk[S->nax + i];
 		b->stroke[i] = S->s[S->nv + i] - S->wt[i];
-		double wdot = dot(S->n, l->g, S->qd);
+		double wdot = dot_lanes(S->np, l->g, S->qd);
 		b->fx[nf] = S->m->tmd[i].x;
 		b->ff[nf] = l->k * b->stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
 		b->fg[nf++] = l->g;
@@ -171,12 +170,14 @@ void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, 
 
 INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
 {
-	const int n = S->n, ns = S->ns;
+	const int np = S->np, ns = S->ns;
 	S->nkeep = k;
 	typeof(S->keep[0]) *z = &S->keep[k & 1];
 	z->t = t;
-	for (int j = 0; j < n; j++)
-		z->q[j] = S->q[j], z->qd[j] = S->qd[j], z->F[j] = S->F[j];
+	for (int j = 0; j < np; j += 4) {
+		*(v4u *)(z->q + j) = *(const v4u *)(S->q + j), *(v4u *)(z->qd + j) = *(const v4u *)(S->qd + j);
+		*(v4u *)(z->F + j) = *(const v4u *)(S->F + j);
+	}
 	for (int i = 0; i < ns; i++)
 		z->s[i] = S->s[i], z->sd[i] = S->sd[i], z->fl[i] = S->fl[i];
 }

@@ -129,6 +129,34 @@ static inline __attribute__((always_inline)) double dot(int n, const double *res
 	return s;
 }
 
+/* dot(n, g, a) and dot(n, g, b) in one pass over np (n padded to a
+ * multiple of 4, zeros beyond n in g, a and b), in the baseline build's
+ * order of dot: two lanes, even and odd terms, added at the end (the same
+ * bits). */
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+typedef double v2u __attribute__((vector_size(2 * sizeof(double)), may_alias, aligned(sizeof(double))));
+static inline __attribute__((always_inline)) void dot_pair(int np, const double *g, const double *a, const double *b,
+							     double out[2])
+{
+	v2 sa = {0.0, 0.0}, sb = {0.0, 0.0};
+	for (int i = 0; i < np; i += 2) {
+		const v2 gi = *(const v2u *)(g + i);
+		sa += gi * *(const v2u *)(a + i);
+		sb += gi * *(const v2u *)(b + i);
+	}
+	out[0] = sa[1] + (0.0 + sa[0]);
+	out[1] = sb[1] + (0.0 + sb[0]);
+}
+
+/* dot(n, g, a) likewise. */
+static inline __attribute__((always_inline)) double dot_lanes(int np, const double *g, const double *a)
+{
+	v2 s = {0.0, 0.0};
+	for (int i = 0; i < np; i += 2)
+		s += *(const v2u *)(g + i) * *(const v2u *)(a + i);
+	return s[1] + (0.0 + s[0]);
+}
+
 /* In-place inverse of the n x n matrix a by Gauss-Jordan into inv; 0 on
  * success. */
 int solver_invert(int n, double a[MAXS][MAXS], double inv[MAXS][MAXS]);
