@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "hot.h"
 #include "solver_out.h"
 #include "solver_sys.h"
 
@@ -168,7 +169,7 @@ void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, 
 	smp->val[VBIX_MOMENT] = lv[0], smp->val[VBIX_SHEAR] = lv[1];
 }
 
-INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
+HOT_SAME_BITS INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
 {
 	const int np = S->np, ns = S->ns;
 	S->nkeep = k;
@@ -209,6 +210,14 @@ int solver_mid_state(sys *S, long k)
 	return 0;
 }
 
+/* dst = src over the np (padded) modes, four at a time in place of a
+ * call to memcpy. */
+static inline __attribute__((always_inline)) void copy_modes(double *dst, const double *src, int np)
+{
+	for (int j = 0; j < np; j += 4)
+		*(v4u *)(dst + j) = *(const v4u *)(src + j);
+}
+
 /* |value| of each peak quantity into v at the middle t (s) of the step
  * from sample k - 1 to sample k (solver_mid_state), sampled as at a step
  * (the links' forces and the accelerations from the state, the axles
@@ -216,20 +225,19 @@ int solver_mid_state(sys *S, long k)
 static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v)
 {
 	sys *S = ctx;
-	const int n = S->n, ns = S->ns, nax = S->nax;
+	const int np = S->np, ns = S->ns, nax = S->nax;
 	/* what the sample changes in S */
 	double q[NP], qd[NP], qa[NP], F[NP], s[MAXS], sd[MAXS], sa[MAXS], fl[MAXS], obs[3], wt[VBIX_MAX_TMDS];
 	double g[VEHICLE_MAX_AXLES][NP], h[VEHICLE_MAX_AXLES][NP];
 	link lk[VEHICLE_MAX_AXLES];
 	const double x_ref = S->x_ref, v_ref = S->v_ref;
-	memcpy(q, S->q, sizeof(double) * n), memcpy(qd, S->qd, sizeof(double) * n);
-	memcpy(qa, S->qa, sizeof(double) * n), memcpy(F, S->F, sizeof(double) * n);
+	copy_modes(q, S->q, np), copy_modes(qd, S->qd, np), copy_modes(qa, S->qa, np), copy_modes(F, S->F, np);
 	memcpy(s, S->s, sizeof(double) * ns), memcpy(sd, S->sd, sizeof(double) * ns);
 	memcpy(sa, S->sa, sizeof(double) * ns), memcpy(fl, S->fl, sizeof(double) * ns);
 	memcpy(obs, S->obs, sizeof obs), memcpy(wt, S->wt, sizeof(double) * S->ntmd);
 	memcpy(lk, S->lk, sizeof(link) * nax);
 	for (int e = 0; e < nax; e++)
-		memcpy(g[e], S->lk[e].g, sizeof(double) * n), memcpy(h[e], S->lk[e].h, sizeof(double) * n);
+		copy_modes(g[e], S->lk[e].g, np), copy_modes(h[e], S->lk[e].h, np);
 
 	if (solver_mid_state(S, k))
 		return 1;
@@ -242,14 +250,13 @@ static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v
 	for (int i = 0; i < VBIX_NPEAK; i++)
 		v[i] = fabs(smp.val[i]);
 
-	memcpy(S->q, q, sizeof(double) * n), memcpy(S->qd, qd, sizeof(double) * n);
-	memcpy(S->qa, qa, sizeof(double) * n), memcpy(S->F, F, sizeof(double) * n);
+	copy_modes(S->q, q, np), copy_modes(S->qd, qd, np), copy_modes(S->qa, qa, np), copy_modes(S->F, F, np);
 	memcpy(S->s, s, sizeof(double) * ns), memcpy(S->sd, sd, sizeof(double) * ns);
 	memcpy(S->sa, sa, sizeof(double) * ns), memcpy(S->fl, fl, sizeof(double) * ns);
 	memcpy(S->obs, obs, sizeof obs), memcpy(S->wt, wt, sizeof(double) * S->ntmd);
 	memcpy(S->lk, lk, sizeof(link) * nax);
 	for (int e = 0; e < nax; e++)
-		memcpy(S->lk[e].g, g[e], sizeof(double) * n), memcpy(S->lk[e].h, h[e], sizeof(double) * n);
+		copy_modes(S->lk[e].g, g[e], np), copy_modes(S->lk[e].h, h[e], np);
 	S->x_ref = x_ref, S->v_ref = v_ref;
 	return 0;
 }
