@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "hot.h"
 #include "solver_out.h"
 #include "solver_sys.h"
 
@@ -39,7 +40,6 @@ static double axle_force(const sys *S, int e)
 static void cross_sections(sys *S, out_state *o, double t, const double *fa, const double *ftmd)
 {
 	const loads *ld = &o->ld;
-	const int n = S->n;
 	for (int c = 0; c < ld->nsec; c++) {
 		const double xs = ld->xs[c];
 		for (int e = 0; e < S->nax; e++) {
@@ -51,10 +51,10 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 			const double th2 = th * th, th3 = th2 * th;
 			const double h00 = 2 * th3 - 3 * th2 + 1, h10 = (th3 - 2 * th2 + th) * h;
 			const double h01 = -2 * th3 + 3 * th2, h11 = (th3 - th2) * h;
-			double q[VBIX_MAX_MODES];
-			for (int j = 0; j < n; j++)
+			double q[NP];
+			for (int j = 0; j < S->np; j++)
 				q[j] = h00 * S->prev_q[j] + h10 * S->prev_qd[j] + h01 * S->q[j] + h11 * S->qd[j];
-			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][VBIX_MAX_MODES];
+			double fx[MAXL], ff[MAXL], fs[MAXL], gb[MAXL][NP];
 			const double *fg[MAXL];
 			int nf = 0, self = -1;
 			for (int a = 0; a < S->nax; a++) {
@@ -80,7 +80,7 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 				fg[nf++] = S->lk[S->nax + i].g;
 			}
 			const loads_forces F = {nf, fx, ff, fg};
-			double dq[VBIX_MAX_MODES];
+			double dq[NP];
 			loads_correction(ld, &F, q, dq);
 			for (int side = 0; side < 2; side++) {
 				/* the axle right of the section (the shear left of it), then left */
@@ -94,8 +94,8 @@ static void cross_sections(sys *S, out_state *o, double t, const double *fa, con
 /* Keeps what cross_sections needs of this sample. */
 INLINE_COPIES static void keep_sample(sys *S, double t, const double *fa, const double *ftmd)
 {
-	for (int j = 0; j < S->n; j++)
-		S->prev_q[j] = S->q[j], S->prev_qd[j] = S->qd[j];
+	for (int j = 0; j < S->np; j += 4)
+		*(v4u *)(S->prev_q + j) = *(const v4u *)(S->q + j), *(v4u *)(S->prev_qd + j) = *(const v4u *)(S->qd + j);
 	for (int e = 0; e < S->nax; e++)
 		S->prev_fa[e] = fa[e], S->prev_x[e] = S->lk[e].x;
 	for (int i = 0; i < S->ntmd; i++)
@@ -141,7 +141,7 @@ void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, doub
 	for (int i = 0; i < S->ntmd; i++) {
 		const link *l = &S->lk[S->nax + i];
 		b->stroke[i] = S->s[S->nv + i] - S->wt[i];
-		double wdot = dot(S->n, l->g, S->qd);
+		double wdot = dot_lanes(S->np, l->g, S->qd);
 		b->fx[nf] = S->m->tmd[i].x;
 		b->ff[nf] = l->k * b->stroke[i] + l->c * (S->sd[S->nv + i] - wdot);
 		b->fg[nf++] = l->g;
@@ -169,14 +169,16 @@ void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, 
 	smp->val[VBIX_MOMENT] = lv[0], smp->val[VBIX_SHEAR] = lv[1];
 }
 
-INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
+HOT_SAME_BITS INLINE_COPIES void solver_keep_state(sys *S, long k, double t)
 {
-	const int n = S->n, ns = S->ns;
+	const int np = S->np, ns = S->ns;
 	S->nkeep = k;
 	typeof(S->keep[0]) *z = &S->keep[k & 1];
 	z->t = t;
-	for (int j = 0; j < n; j++)
-		z->q[j] = S->q[j], z->qd[j] = S->qd[j], z->F[j] = S->F[j];
+	for (int j = 0; j < np; j += 4) {
+		*(v4u *)(z->q + j) = *(const v4u *)(S->q + j), *(v4u *)(z->qd + j) = *(const v4u *)(S->qd + j);
+		*(v4u *)(z->F + j) = *(const v4u *)(S->F + j);
+	}
 	for (int i = 0; i < ns; i++)
 		z->s[i] = S->s[i], z->sd[i] = S->sd[i], z->fl[i] = S->fl[i];
 }
@@ -208,6 +210,14 @@ int solver_mid_state(sys *S, long k)
 	return 0;
 }
 
+/* dst = src over the np (padded) modes, four at a time in place of a
+ * call to memcpy. */
+static inline __attribute__((always_inline)) void copy_modes(double *dst, const double *src, int np)
+{
+	for (int j = 0; j < np; j += 4)
+		*(v4u *)(dst + j) = *(const v4u *)(src + j);
+}
+
 /* |value| of each peak quantity into v at the middle t (s) of the step
  * from sample k - 1 to sample k (solver_mid_state), sampled as at a step
  * (the links' forces and the accelerations from the state, the axles
@@ -215,20 +225,19 @@ int solver_mid_state(sys *S, long k)
 static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v)
 {
 	sys *S = ctx;
-	const int n = S->n, ns = S->ns, nax = S->nax;
+	const int np = S->np, ns = S->ns, nax = S->nax;
 	/* what the sample changes in S */
 	double q[NP], qd[NP], qa[NP], F[NP], s[MAXS], sd[MAXS], sa[MAXS], fl[MAXS], obs[3], wt[VBIX_MAX_TMDS];
 	double g[VEHICLE_MAX_AXLES][NP], h[VEHICLE_MAX_AXLES][NP];
 	link lk[VEHICLE_MAX_AXLES];
 	const double x_ref = S->x_ref, v_ref = S->v_ref;
-	memcpy(q, S->q, sizeof(double) * n), memcpy(qd, S->qd, sizeof(double) * n);
-	memcpy(qa, S->qa, sizeof(double) * n), memcpy(F, S->F, sizeof(double) * n);
+	copy_modes(q, S->q, np), copy_modes(qd, S->qd, np), copy_modes(qa, S->qa, np), copy_modes(F, S->F, np);
 	memcpy(s, S->s, sizeof(double) * ns), memcpy(sd, S->sd, sizeof(double) * ns);
 	memcpy(sa, S->sa, sizeof(double) * ns), memcpy(fl, S->fl, sizeof(double) * ns);
 	memcpy(obs, S->obs, sizeof obs), memcpy(wt, S->wt, sizeof(double) * S->ntmd);
 	memcpy(lk, S->lk, sizeof(link) * nax);
 	for (int e = 0; e < nax; e++)
-		memcpy(g[e], S->lk[e].g, sizeof(double) * n), memcpy(h[e], S->lk[e].h, sizeof(double) * n);
+		copy_modes(g[e], S->lk[e].g, np), copy_modes(h[e], S->lk[e].h, np);
 
 	if (solver_mid_state(S, k))
 		return 1;
@@ -241,14 +250,13 @@ static int mid_sample(void *ctx, const out_state *o, long k, double t, double *v
 	for (int i = 0; i < VBIX_NPEAK; i++)
 		v[i] = fabs(smp.val[i]);
 
-	memcpy(S->q, q, sizeof(double) * n), memcpy(S->qd, qd, sizeof(double) * n);
-	memcpy(S->qa, qa, sizeof(double) * n), memcpy(S->F, F, sizeof(double) * n);
+	copy_modes(S->q, q, np), copy_modes(S->qd, qd, np), copy_modes(S->qa, qa, np), copy_modes(S->F, F, np);
 	memcpy(S->s, s, sizeof(double) * ns), memcpy(S->sd, sd, sizeof(double) * ns);
 	memcpy(S->sa, sa, sizeof(double) * ns), memcpy(S->fl, fl, sizeof(double) * ns);
 	memcpy(S->obs, obs, sizeof obs), memcpy(S->wt, wt, sizeof(double) * S->ntmd);
 	memcpy(S->lk, lk, sizeof(link) * nax);
 	for (int e = 0; e < nax; e++)
-		memcpy(S->lk[e].g, g[e], sizeof(double) * n), memcpy(S->lk[e].h, h[e], sizeof(double) * n);
+		copy_modes(S->lk[e].g, g[e], np), copy_modes(S->lk[e].h, h[e], np);
 	S->x_ref = x_ref, S->v_ref = v_ref;
 	return 0;
 }
