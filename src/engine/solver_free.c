@@ -23,6 +23,7 @@
  * the step enters as u0 and u1. */
 typedef struct {
 	int nz, ny, rows; /* rows: nz + ny padded with zero rows to a multiple of 4 */
+	int zv, yb;       /* where the vehicle's block starts in z and the bridge's outputs in y */
 	int nu, nx, nxp;  /* the road (r, r') under each axle, nu values (0 on a smooth road), and the
 			   * map's input x = (z0, u0, u1) of the step from t0 to t1, nx values, padded to nxp */
 	int nax, ntmd, nloads;
@@ -36,6 +37,9 @@ typedef struct {
 	double *Am, *bm;
 } free_map;
 
+/* the largest map (groups of 4 columns) that affine takes in full */
+#define AFFINE_DENSE_MAX 8
+
 /* The outputs y: first the vehicle's (the body's and the wheel's peaks,
  * fc, the axles' forces), then the bridge's (its peaks, the strokes, the
  * load effects), so that the vehicle's rows follow its state's in the map
@@ -48,7 +52,7 @@ _Static_assert(VBIX_BRIDGE_DISP == 0 && VBIX_BODY_DISP == 3 && VBIX_MOMENT == VB
 /* Where the bridge's peaks start in y, after the vehicle's outputs. */
 static int y_bridge(const free_map *fm)
 {
-	return Y_FA + fm->nax;
+	return fm->yb;
 }
 
 /* The peaks val into y, and back. */
@@ -68,29 +72,32 @@ static void peaks_from_y(const free_map *fm, const double *y, double *val)
 	memcpy(val + VBIX_MOMENT, yb + VBIX_BODY_DISP, sizeof(double) * (VBIX_NPEAK - VBIX_MOMENT));
 }
 
-/* z = (q, q', the TMDs' s and s', the vehicle's s and s'): once the axles
- * are off the span the bridge with its TMDs and the vehicle are two
- * uncoupled blocks, each in consecutive columns of the map. */
-static void get_z(const sys *S, double *z)
+/* z = (q, q', the TMDs' s and s', the vehicle's s and s' from zv): once
+ * the axles are off the span the bridge with its TMDs and the vehicle are
+ * two uncoupled blocks, each in consecutive columns of the map (zeros
+ * between them). */
+static void get_z(const sys *S, int zv, double *z)
 {
 	const int n = S->n, nv = S->nv, nt = S->ntmd;
 	memcpy(z, S->q, sizeof(double) * n);
 	memcpy(z + n, S->qd, sizeof(double) * n);
 	memcpy(z + 2 * n, S->s + nv, sizeof(double) * nt);
 	memcpy(z + 2 * n + nt, S->sd + nv, sizeof(double) * nt);
-	memcpy(z + 2 * (n + nt), S->s, sizeof(double) * nv);
-	memcpy(z + 2 * (n + nt) + nv, S->sd, sizeof(double) * nv);
+	for (int i = 2 * (n + nt); i < zv; i++)
+		z[i] = 0.0;
+	memcpy(z + zv, S->s, sizeof(double) * nv);
+	memcpy(z + zv + nv, S->sd, sizeof(double) * nv);
 }
 
-static void put_z(sys *S, const double *z)
+static void put_z(sys *S, int zv, const double *z)
 {
 	const int n = S->n, nv = S->nv, nt = S->ntmd;
 	memcpy(S->q, z, sizeof(double) * n);
 	memcpy(S->qd, z + n, sizeof(double) * n);
 	memcpy(S->s + nv, z + 2 * n, sizeof(double) * nt);
 	memcpy(S->sd + nv, z + 2 * n + nt, sizeof(double) * nt);
-	memcpy(S->s, z + 2 * (n + nt), sizeof(double) * nv);
-	memcpy(S->sd, z + 2 * (n + nt) + nv, sizeof(double) * nv);
+	memcpy(S->s, z + zv, sizeof(double) * nv);
+	memcpy(S->sd, z + zv + nv, sizeof(double) * nv);
 	solver_set_state(S);
 }
 
@@ -147,10 +154,10 @@ static int map_ranges(free_map *fm)
 /* Column i of a state's map Z (rows ldz apart) from w's state after
  * probe i, less the constant part z0 that probe -1 (the zero input) gave
  * (x: room for the state). */
-static void probe_column(const sys *w, int i, double *x, double *Z, int ldz, double *z0)
+static void probe_column(const sys *w, const free_map *fm, int i, double *x, double *Z, int ldz, double *z0)
 {
-	get_z(w, x);
-	for (int r = 0; r < 2 * (w->n + w->ns); r++) {
+	get_z(w, fm->zv, x);
+	for (int r = 0; r < fm->nz; r++) {
 		if (i < 0)
 			z0[r] = x[r];
 		else
@@ -179,19 +186,33 @@ static void outputs_of(const free_map *fm, const double *restrict C, const doubl
 	}
 }
 
-/* Reads the map off S's step to t1 (s) and its sample. On a rough road
+/* The map's layout for S and the outputs o: where its blocks lie in its
+ * input and its rows. Where the map is taken group by group
+ * (affine_sparse), the bridge's block of z and the vehicle's outputs are
+ * padded with zeros to a multiple of 4, so that no group of 4 rows or
+ * columns mixes the bridge and the vehicle. */
+static void map_layout(const sys *S, const out_state *o, free_map *fm)
+{
+	const int nb = 2 * (S->n + S->ntmd), nu = S->m->road ? 2 * S->nax : 0;
+	const int pad = nb + 2 * S->nv + 2 * nu > 4 * AFFINE_DENSE_MAX;
+	fm->nu = nu, fm->nax = S->nax, fm->ntmd = S->ntmd;
+	fm->zv = pad ? (nb + 3) & ~3 : nb;
+	fm->nz = fm->zv + 2 * S->nv;
+	fm->nx = fm->nz + 2 * nu, fm->nxp = (fm->nx + 3) & ~3;
+	fm->yb = pad ? ((fm->nz + Y_FA + S->nax + 3) & ~3) - fm->nz : Y_FA + S->nax;
+	fm->nloads = o->with_loads ? out_load_count(o) : 0;
+	fm->ny = fm->yb + Y_NBP + fm->ntmd + fm->nloads;
+	fm->rows = (fm->nz + fm->ny + 3) & ~3;
+}
+
+/* Reads the map (laid out by map_layout) off S's step to t1 (s) and its sample. On a rough road
  * the probes run on a copy of S whose model has no road, so that they set
  * the road under the axles themselves (each probe sets the whole state, so
  * one copy serves them all); on a smooth one on S itself, whose state they
  * leave undefined. */
 static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 {
-	const int nz = fm->nz = 2 * (S->n + S->ns), nu = fm->nu = S->m->road ? 2 * S->nax : 0;
-	const int nx = fm->nx = nz + 2 * nu, nxp = fm->nxp = (nx + 3) & ~3, nc = nz + nu;
-	fm->nax = S->nax, fm->ntmd = S->ntmd;
-	fm->nloads = o->with_loads ? out_load_count(o) : 0;
-	const int ny = fm->ny = VBIX_NPEAK + 1 + fm->nax + fm->ntmd + fm->nloads;
-	fm->rows = (nz + ny + 3) & ~3;
+	const int nz = fm->nz, nu = fm->nu, nx = fm->nx, nxp = fm->nxp, nc = nz + nu, ny = fm->ny;
 	fm->A = calloc((size_t)nxp * (size_t)fm->rows, sizeof(double));
 	fm->b = calloc((size_t)fm->rows, sizeof(double));
 	/* the middle's state Zm x + zm (solver_mid_state), when wanted */
@@ -205,7 +226,7 @@ static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 	       *c = malloc(sizeof(double) * (size_t)ny);
 	sys *copy = nu ? malloc(sizeof *copy) : NULL, *w = nu ? copy : S;
 	vbix_model *smooth = nu ? malloc(sizeof *smooth) : NULL;
-	double *x = calloc((size_t)nxp, sizeof(double)), *y = malloc(sizeof(double) * (size_t)ny);
+	double *x = calloc((size_t)nxp, sizeof(double)), *y = calloc((size_t)ny, sizeof(double));
 	int rc = !fm->A || !fm->b || !C || !c || !w || (nu && !smooth) || !x || !y || !zm ||
 			 (mids && (!fm->Am || !fm->bm || !Zm))
 		     ? VBIX_ENOMEM
@@ -223,7 +244,7 @@ static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 		if (i >= 0)
 			x[i] = 1.0;
 		set_road(w, x + nz, nu);
-		put_z(w, x);
+		put_z(w, fm->zv, x);
 		if (i < nc) { /* the sample reads the state only */
 			outputs(w, o, fm, t1, y);
 			for (int r = 0; r < ny; r++) {
@@ -238,10 +259,10 @@ static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 			solver_keep_state(w, 0, t1 - w->dt);
 		if ((rc = solver_step(w, t1)) != 0)
 			break;
-		probe_column(w, i, x, P, nxp, p);
+		probe_column(w, fm, i, x, P, nxp, p);
 		if (mids) {
 			solver_mid_state(w, 1);
-			probe_column(w, i, x, Zm, nx, zm);
+			probe_column(w, fm, i, x, Zm, nx, zm);
 		}
 	}
 	if (!rc) {
@@ -320,7 +341,8 @@ static inline __attribute__((always_inline)) void affine_sparse(const free_map *
 	}
 }
 
-/* out = fm's A x + b; x padded with zeros. */
+/* out = fm's A x + b; x padded with zeros: the maps of up to
+ * AFFINE_DENSE_MAX groups of 4 columns in full, the larger by groups. */
 SOLVER_HOT static void affine(const free_map *fm, const double *x, double *out)
 {
 	switch (fm->nxp / 4) {
@@ -368,7 +390,7 @@ static int map_mid(void *ctx, const out_state *o, long k, double t, double *v)
 	if (k < fd->k_first || k > fd->k_last || k < fd->k_last - 1)
 		return 1;
 	const double *x = fd->x[k % 3];
-	double y[VBIX_NPEAK + 1 + VEHICLE_MAX_AXLES + VBIX_MAX_TMDS + OUT_MAXLOADS], val[VBIX_NPEAK];
+	double y[VBIX_NPEAK + 1 + VEHICLE_MAX_AXLES + 3 + VBIX_MAX_TMDS + OUT_MAXLOADS], val[VBIX_NPEAK];
 	for (int r = 0; r < fm->ny; r++)
 		y[r] = fm->bm[r] + dot(fm->nxp, fm->Am + (size_t)r * (size_t)fm->nxp, x);
 	peaks_from_y(fm, y, val);
@@ -381,8 +403,9 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 {
 	free_map fm = {0};
 	/* the state the free phase starts from: the probes may take S's */
-	double z0[2 * (NP + MAXS)], u0[2 * VEHICLE_MAX_AXLES];
-	get_z(S, z0);
+	double z0[2 * (NP + MAXS) + 3], u0[2 * VEHICLE_MAX_AXLES];
+	map_layout(S, o, &fm);
+	get_z(S, fm.zv, z0);
 	get_road(S, u0);
 	int rc = map_make(S, o, &fm, t0 + dt);
 	const int nz = fm.nz, nu = fm.nu;
@@ -432,7 +455,7 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 		rc = out_record(o, &smp, k, 0, err);
 	}
 	if (!rc)
-		put_z(S, fd.x[(k_last + 1) % 3]);
+		put_z(S, fm.zv, fd.x[(k_last + 1) % 3]);
 	o->mid = mid, o->mid_ctx = mid_ctx;
 	free(xb), free(out);
 	map_free(&fm);
