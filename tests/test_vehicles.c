@@ -267,17 +267,36 @@ static void test_symmetric_truck(void)
 	vbix_model_free(m);
 }
 
-/* A quarter car on a sinusoidal road on the rigid approach: its steady
- * body and wheel amplitudes against the 2-DOF frequency response
- * [K - w^2 M + i w C] Y = [0, (k_w + i w c_w) R], and the sign: a long
- * wave lifts the body with the road (body displacement = -elevation). */
-static void test_quarter_car_on_sine(void)
+/* The quarter car's steady body and wheel amplitudes yb, yw (m) on a road
+ * wave of amplitude amp (m) passed at om (rad/s): the 2-DOF frequency
+ * response [K - w^2 M + i w C] Y = [0, (k_w + i w c_w) R]. */
+static void quarter_car_response(const vbix_params *p, double om, double amp, double *yb, double *yw)
+{
+	double complex a11 = -om * om * p->mb + IM * om * p->cb + p->kb, a12 = -(IM * om * p->cb + p->kb);
+	double complex a22 = -om * om * p->mw + IM * om * (p->cb + p->cw) + p->kb + p->kw;
+	double complex f2 = (p->kw + IM * om * p->cw) * amp;
+	double complex det = a11 * a22 - a12 * a12;
+	*yb = cabs(-a12 * f2 / det), *yw = cabs(a11 * f2 / det);
+}
+
+/* The default quarter car without TMD starting at x0 (m) at 20 m/s. */
+static vbix_params quarter_car_from(double x0)
 {
 	vbix_params p;
 	vbix_params_default(&p);
 	p.tmd_count = 0;
-	p.x0 = -250.0;
+	p.x0 = x0;
 	p.v0 = 20.0;
+	return p;
+}
+
+/* A quarter car on a sinusoidal road on the rigid approach: its steady
+ * body and wheel amplitudes against the 2-DOF frequency response
+ * (quarter_car_response), and the sign: a long
+ * wave lifts the body with the road (body displacement = -elevation). */
+static void test_quarter_car_on_sine(void)
+{
+	const vbix_params p = quarter_car_from(-250.0);
 	const double amp = 0.005;
 	const double waves[] = {12.0, 30.0, 400.0};
 	for (int w = 0; w < 3; w++) {
@@ -285,12 +304,8 @@ static void test_quarter_car_on_sine(void)
 		vbix_model *m = on_road(&p, sine_road(amp, waves[w], -400, 100), 100.0, &h);
 		if (!m)
 			continue;
-		const double om = 2 * M_PI * p.v0 / waves[w];
-		double complex a11 = -om * om * p.mb + IM * om * p.cb + p.kb, a12 = -(IM * om * p.cb + p.kb);
-		double complex a22 = -om * om * p.mw + IM * om * (p.cb + p.cw) + p.kb + p.kw;
-		double complex f2 = (p.kw + IM * om * p.cw) * amp;
-		double complex det = a11 * a22 - a12 * a12;
-		double yb = cabs(-a12 * f2 / det), yw = cabs(a11 * f2 / det);
+		double yb, yw;
+		quarter_car_response(&p, 2 * M_PI * p.v0 / waves[w], amp, &yb, &yw);
 		/* the last two periods before the bridge (t = 12.5 s): steady by then */
 		const double t_to = 12.5, t_from = t_to - 2 * waves[w] / p.v0;
 		double peak_b = 0.0, peak_w = 0.0, corr = 0.0;
@@ -315,6 +330,37 @@ static void test_quarter_car_on_sine(void)
 		} else {
 			CHECK(corr < 0, "a long wave lifts the body with the road (correlation %.3g)", corr);
 		}
+		vbix_history_free(&h);
+		vbix_model_free(m);
+	}
+}
+
+/* The run-up alone (docs/physics.md §10.1): a quarter car that starts 20 m
+ * before the bridge after 1 km of a sinusoidal road is steady at once,
+ * its body and wheel amplitudes over the first two periods on the
+ * approach those of the frequency response; without the run-up (at rest
+ * on the road at x0) they are not. */
+static void test_runup_steady(void)
+{
+	const vbix_params p = quarter_car_from(-20.0);
+	const double amp = 0.005, wave = 12.0, t_to = 2 * wave / p.v0;
+	double yb, yw;
+	quarter_car_response(&p, 2 * M_PI * p.v0 / wave, amp, &yb, &yw);
+	for (int with = 1; with >= 0; with--) {
+		vbix_history h = {0};
+		vbix_model *m = on_road(&p, sine_road(amp, wave, -1200, 100), with ? 1000.0 : 0.0, &h);
+		if (!m)
+			continue;
+		double peak_b = 0.0, peak_w = 0.0;
+		for (size_t i = 0; i < h.nrows && at(&h, i, "t") <= t_to; i++) {
+			peak_b = fmax(peak_b, fabs(at(&h, i, "body_disp")));
+			peak_w = fmax(peak_w, fabs(at(&h, i, "wheel_disp")));
+		}
+		printf("quarter car %s a run-up, first %.2f s: body %.6g m (response %.6g), wheel %.6g m (%.6g)\n",
+		       with ? "after" : "without", t_to, peak_b, yb, peak_w, yw);
+		const int steady = fabs(peak_b - yb) <= 5e-3 * yb && fabs(peak_w - yw) <= 5e-3 * yw;
+		CHECK(steady == with, "%s the run-up: body %.6g m vs %.6g m, wheel %.6g m vs %.6g m (5e-3)",
+		      with ? "after" : "without", peak_b, yb, peak_w, yw);
 		vbix_history_free(&h);
 		vbix_model_free(m);
 	}
@@ -514,6 +560,7 @@ int main(void)
 	test_half_car_as_quarter_car();
 	test_symmetric_truck();
 	test_quarter_car_on_sine();
+	test_runup_steady();
 	test_two_moving_forces();
 	test_stopped_truck();
 	return check_summary(40);
