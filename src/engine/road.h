@@ -117,14 +117,20 @@ typedef struct {
  * points used as given); NULL for road = NULL. */
 const road_grid *road_grid_of(const road_surface *road);
 
-/* road_at inside a uniform table, inline: 1 with r and dr_dx set as
- * road_at sets them, 0 (nothing set) where x is outside [x_0, x_n-1) or
- * NaN or the table is not uniform. */
+/* road_at over a uniform table, inline: 1 with r and dr_dx set as
+ * road_at sets them (inside the table, or beyond either end where the
+ * road is held level), 0 (nothing set) at x = x_n-1 itself, for NaN or
+ * where the table is not uniform. */
 static inline int road_grid_at(const road_grid *g, double x, double *r, double *dr_dx)
 {
 	const double u = (x - g->x0) * g->inv_dx;
-	if (!(u >= 0.0 && u < g->u_end))
-		return 0;
+	if (!(u >= 0.0 && u < g->u_end)) {
+		if (!(g->u_end > 0.0) || !(u < 0.0 || u > g->u_end))
+			return 0;
+		*r = -g->h[u < 0.0 ? 0 : (long)g->u_end];
+		*dr_dx = 0.0;
+		return 1;
+	}
 	const long k = (long)u; /* u < n - 1 < 2^23: a signed conversion is one instruction */
 	const double t = u - (double)k, h0 = g->h[k], dh = g->h[k + 1] - h0;
 	*r = -(h0 + t * dh);

@@ -127,13 +127,15 @@ static inline __attribute__((always_inline)) void runup_steps_g(const runup_map 
 	const double v0 = m->p.v0, dx = v0 * dt, a0 = 4 / (dt * dt), a2 = 4 / dt, h = 0.5 * dt;
 	const int nv = rm->nv, na = rm->na;
 	const double(*P)[VEHICLE_MAX_DOF] = rm->P;
+	const road_grid *rg = road_grid_of(m->road);
 	for (long k = 1; k <= steps; k++) {
 		const double x = x_start + dx * (double)k;
 		v4 ds[2] = {{0.0}, {0.0}};
 		for (int a = 0; a < na; a++) {
 			const vehicle_axle *ax = &v->axle[rm->axle[a]];
 			double r, drdx;
-			road_at(m->road, x - ax->d, &r, &drdx);
+			if (!road_grid_at(rg, x - ax->d, &r, &drdx))
+				road_at(m->road, x - ax->d, &r, &drdx);
 			const v4 f = (v4){0.0} + (ax->k * r + ax->c * (v0 * drdx));
 			for (int g = 0; g < ng; g++)
 				ds[g] += *(const v4u *)(P[3 * nv + a] + 4 * g) * f;
