@@ -126,38 +126,20 @@ double loads_static_shear(double L, const loads_forces *F, double x)
 	return s / L;
 }
 
-/* sum_j b2[j] dq[j] and sum_j b3[j] dq[j] in one pass over np (padded),
- * in two lanes of even and odd terms added at the end: the order of the
- * baseline build's vectorised loop over n (the same bits). */
-typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
-typedef double v2u __attribute__((vector_size(2 * sizeof(double)), may_alias, aligned(sizeof(double))));
-static void modal(int np, const double *restrict b2, const double *restrict b3, const double *restrict dq, double *M,
-		  double *V)
-{
-	v2 m = {0.0, 0.0}, v = {0.0, 0.0};
-	for (int j = 0; j < np; j += 2) {
-		const v2 d = *(const v2u *)(dq + j);
-		m += *(const v2u *)(b2 + j) * d;
-		v += *(const v2u *)(b3 + j) * d;
-	}
-	*M = m[1] + (0.0 + m[0]);
-	*V = v[1] + (0.0 + v[0]);
-}
-
 void loads_section(const loads *ld, const loads_forces *F, const double *dq, int k, double *M, double *V)
 {
-	double ms, vs, md, vd;
+	double ms, vs, d[2];
 	static_effects(ld->L, F, ld->xs[k], &ms, &vs);
-	modal(ld->np, ld->b2[k], ld->b3[k], dq, &md, &vd);
-	*M = ms + md;
-	*V = vs + vd;
+	dot_pair(ld->np, dq, ld->b2[k], ld->b3[k], d); /* the modal part */
+	*M = ms + d[0];
+	*V = vs + d[1];
 }
 
 void loads_envelope_point(const loads *ld, const loads_forces *F, const double *dq, int i, double *M, double *V)
 {
-	double ms, vs, md, vd;
+	double ms, vs, d[2];
 	static_effects(ld->L, F, ld->ex[i], &ms, &vs);
-	modal(ld->np, ld->eb2[i], ld->eb3[i], dq, &md, &vd);
-	*M = ms + md;
-	*V = vs + vd;
+	dot_pair(ld->np, dq, ld->eb2[i], ld->eb3[i], d);
+	*M = ms + d[0];
+	*V = vs + d[1];
 }

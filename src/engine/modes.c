@@ -29,10 +29,6 @@ struct modes {
 	double *tab; /* tab[(node * 3 + k) * np + j], k = Phi, Phi', Phi'', zeros beyond n */
 };
 
-/* four doubles side by side at any double's address (GCC vector extension) */
-typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
-typedef double v4u __attribute__((vector_size(4 * sizeof(double)), may_alias, aligned(sizeof(double))));
-
 typedef struct {
 	int nseg;
 	double xs[MODES_MAX_SEG + 1];

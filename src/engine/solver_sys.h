@@ -4,6 +4,7 @@
 #ifndef VBIX_SOLVER_SYS_H
 #define VBIX_SOLVER_SYS_H
 
+#include "hot.h"
 #include "model_internal.h"
 #include "solver_out.h"
 
@@ -12,15 +13,6 @@
 /* per-mode arrays are padded with zeros to a multiple of 4 */
 #define NP ((VBIX_MAX_MODES + 3) & ~3)
 
-/* The step, compiled twice on x86-64: for AVX2 and FMA (x86-64-v3, chosen
- * at load time where the processor has them: 18 % fewer instructions a
- * passage) and for the baseline. Results differ between the two in the
- * last bits only (fused multiply-adds). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11
-#define SOLVER_HOT __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define SOLVER_HOT
-#endif
 
 /* A spring-dashpot between lumped DOF `dof` and the beam point whose
  * modal vector is g (zero when the point is on the rigid road). */
@@ -113,10 +105,6 @@ typedef struct {
 #define INLINE_COPIES
 #endif
 
-/* four doubles side by side (GCC vector extension), and the same at any
- * double's address (as the intrinsics' unaligned loads take them) */
-typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
-typedef double v4u __attribute__((vector_size(4 * sizeof(double)), may_alias, aligned(sizeof(double))));
 
 /* A reduction the compiler may vectorise (-fopenmp-simd): strict IEEE
  * order would otherwise forbid it. */
@@ -127,34 +115,6 @@ static inline __attribute__((always_inline)) double dot(int n, const double *res
 	for (int i = 0; i < n; i++)
 		s += a[i] * b[i];
 	return s;
-}
-
-/* dot(n, g, a) and dot(n, g, b) in one pass over np (n padded to a
- * multiple of 4, zeros beyond n in g, a and b), in the baseline build's
- * order of dot: two lanes, even and odd terms, added at the end (the same
- * bits). */
-typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
-typedef double v2u __attribute__((vector_size(2 * sizeof(double)), may_alias, aligned(sizeof(double))));
-static inline __attribute__((always_inline)) void dot_pair(int np, const double *g, const double *a, const double *b,
-							     double out[2])
-{
-	v2 sa = {0.0, 0.0}, sb = {0.0, 0.0};
-	for (int i = 0; i < np; i += 2) {
-		const v2 gi = *(const v2u *)(g + i);
-		sa += gi * *(const v2u *)(a + i);
-		sb += gi * *(const v2u *)(b + i);
-	}
-	out[0] = sa[1] + (0.0 + sa[0]);
-	out[1] = sb[1] + (0.0 + sb[0]);
-}
-
-/* dot(n, g, a) likewise. */
-static inline __attribute__((always_inline)) double dot_lanes(int np, const double *g, const double *a)
-{
-	v2 s = {0.0, 0.0};
-	for (int i = 0; i < np; i += 2)
-		s += *(const v2u *)(g + i) * *(const v2u *)(a + i);
-	return s[1] + (0.0 + s[0]);
 }
 
 /* In-place inverse of the n x n matrix a by Gauss-Jordan into inv; 0 on
