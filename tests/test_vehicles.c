@@ -199,6 +199,10 @@ static vbix_model *on_road(const vbix_params *p, road_surface *road, double runu
 	m->runup = runup;
 	vbix_case_result res;
 	vbix_error err;
+	if (!CHECK(model_runup(m, &err) == VBIX_OK, "run-up: %s", err.msg)) {
+		vbix_model_free(m);
+		return NULL;
+	}
 	if (!CHECK(vbix_simulate(m, 0, &res, h, &err) == VBIX_OK, "simulate: %s", err.msg)) {
 		vbix_model_free(m);
 		return NULL;

@@ -15,6 +15,7 @@ add_library(vbix_engine STATIC
   solver.c
   solver_setup.c
   solver_start.c
+  runup.c
   solver_record.c
   solver_free.c
   dense.c

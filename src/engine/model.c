@@ -336,6 +336,8 @@ int model_new_cached(const vbix_params *params, modes_cache *cache, vbix_model *
 		rc = model_road_build(m, p->x0 - p->road_runup - m->veh.length - margin, m->kin.x_end + margin,
 				      err);
 	}
+	if (rc == VBIX_OK)
+		rc = model_runup(m, err);
 	if (rc)
 		goto fail;
 	rc = choose_dt(m, err);

@@ -27,6 +27,9 @@ struct vbix_model {
 	road_surface *road; /* NULL = smooth; built by model_road_build (model_road.c) */
 	double runup;       /* m driven at v0 on the road before x0 (0 = none; p.road_runup resolved) */
 	double road_rms;    /* m, RMS elevation of the road built (0 when smooth) */
+	/* on a rough road, the vehicle's s, s', s'' at t = 0 after its run-up
+	 * (model_runup; m, m/s, m/s^2, rad for pitch), the same for every case */
+	double arrival[3][VEHICLE_MAX_DOF];
 	int free_stepwise;  /* 1: the free phase step by step even where the map applies (solver_free.h; tests) */
 	char warning[256];
 };
@@ -49,5 +52,10 @@ int model_road_build(vbix_model *m, double x_lo, double x_hi, vbix_error *err);
 
 /* Releases m->road (safe when NULL, and twice). */
 void model_road_free(vbix_model *m);
+
+/* runup.c: sets m->arrival, the vehicle's state at x0 after the run-up on
+ * m->road (docs/physics.md §10.1; zeros on a smooth road). Call after
+ * model_road_build, and again if m->road or m->runup change. */
+int model_runup(vbix_model *m, vbix_error *err);
 
 #endif
