@@ -3,7 +3,9 @@
  * paper's Fig. 8 sweep (CDR 0..0.35 step 0.05 x 40..120 km/h step 2, with and
  * without TMD: 656 runs) on 1 thread and on all cores; then (issue 9) a
  * passage of the five-axle truck (truck5_vbi2d) on a class-C road with the
- * TMD beside the quarter car's (ratio; target under 3x), and a 100-seed
+ * TMD beside the quarter car's (ratio; target under 3x; the model each
+ * is built once for both cases, with its road and the vehicle's run-up,
+ * timed apart), and a 100-seed
  * Monte Carlo of the paper's case on a class-C road (200 passages) through
  * vbix_sweep on 2 threads (target under 0.5 s). Medians of repeats. */
 #include <math.h>
@@ -91,6 +93,26 @@ static vbix_params road_case(int truck5)
 	return p;
 }
 
+/* Median wall time (s) of vbix_model_new + vbix_model_free of p: on a
+ * rough road that includes the road's realisation and the run-up. */
+static double time_model(const vbix_params *p, int reps)
+{
+	vbix_error err;
+	double t[1000];
+	for (int r = 0; r < reps; r++) {
+		const int inner = 10;
+		double t0 = now();
+		for (int i = 0; i < inner; i++) {
+			vbix_model *m;
+			if (vbix_model_new(p, &m, &err))
+				die(&err);
+			vbix_model_free(m);
+		}
+		t[r] = (now() - t0) / inner;
+	}
+	return median(t, reps);
+}
+
 /* Issue 9: the truck passage against the quarter car's, and the Monte Carlo. */
 static void bench_issue9(int reps)
 {
@@ -106,6 +128,9 @@ static void bench_issue9(int reps)
 	printf("passage, truck5_vbi2d TMD, class-C road (%ld steps):           %7.3f ms = %.2fx the paper's "
 	       "case, %.2fx the quarter car on the same road (target < 3x)\n",
 	       s_tr, 1e3 * t_tr, t_tr / t_smooth, t_tr / t_qc);
+	/* built once for both cases: the modes, the road and the vehicle's run-up */
+	printf("model on the class-C road (modes, road, 100 m run-up): quarter car %.3f ms, truck5_vbi2d %.3f ms\n",
+	       1e3 * time_model(&qc, reps), 1e3 * time_model(&tr, reps));
 
 	vbix_sweep_axis seed;
 	if (vbix_sweep_axis_parse("road.seed", "1:100:1", qc.L, &seed, &err))
