@@ -188,20 +188,31 @@ static void vehicle_inertia(const sys *S, double *Rs)
 /* The exact step's lumped products, four rows at a time in ng groups
  * (rows beyond ns come out zero), column by column over the ns DOFs; the
  * group count is fixed at compile time so that the sums stay in registers.
+ * With nv >= 0 (a constant) the vehicle's nv DOFs and each TMD are
+ * uncoupled blocks (S->lblock): a vehicle column has rows only in the
+ * vehicle's groups, a TMD's only in its own; nv < 0: every column in every
+ * group, for any structure.
  * sig = Lss s + Lsv s' + L0s f0, sigv = Lvs s + Lvv s' + L0v f0. */
+/* the vehicle's columns [0, nvc) in groups [0, gv), then each TMD's in its own */
+#define LUMPED_COLUMNS(j, g, ...)                                                                                     \
+	do {                                                                                                           \
+		const int nvc_ = nv < 0 ? ns : nv, gv_ = nv < 0 ? ng : (nv + 3) / 4;                                  \
+		for (int j = 0; j < nvc_; j++)                                                                         \
+			for (int g = 0; g < gv_; g++)                                                                  \
+				__VA_ARGS__;                                                                               \
+		_Pragma("GCC unroll 16") for (int j = nvc_; j < ns; j++) for (int g = j / 4; g < j / 4 + 1; g++) __VA_ARGS__; \
+	} while (0)
 static inline __attribute__((always_inline)) void lumped_known_g(const sys *S, double *sig, double *sigv,
-								  const int ns, const int ng)
+								  const int ns, const int ng, const int nv)
 {
 	v4 a[4] = {{0.0}}, b[4] = {{0.0}};
-	for (int j = 0; j < ns; j++) {
+	LUMPED_COLUMNS(j, g, {
 		const double *c0 = S->LaT[j], *c1 = S->LaT[MAXS + j], *c2 = S->LaT[2 * MAXS + j];
 		const v4 sj = (v4){0.0} + S->s[j], vj = (v4){0.0} + S->sd[j], fj = (v4){0.0} + S->fl[j];
-		for (int g = 0; g < ng; g++) {
-			const int o = 4 * g, p = MAXS + 4 * g;
-			a[g] += *(const v4u *)(c0 + o) * sj + *(const v4u *)(c1 + o) * vj + *(const v4u *)(c2 + o) * fj;
-			b[g] += *(const v4u *)(c0 + p) * sj + *(const v4u *)(c1 + p) * vj + *(const v4u *)(c2 + p) * fj;
-		}
-	}
+		const int o = 4 * g, p = MAXS + 4 * g;
+		a[g] += *(const v4u *)(c0 + o) * sj + *(const v4u *)(c1 + o) * vj + *(const v4u *)(c2 + o) * fj;
+		b[g] += *(const v4u *)(c0 + p) * sj + *(const v4u *)(c1 + p) * vj + *(const v4u *)(c2 + p) * fj;
+	});
 	for (int g = 0; g < ng; g++)
 		*(v4u *)(sig + 4 * g) = a[g], *(v4u *)(sigv + 4 * g) = b[g];
 }
@@ -209,53 +220,53 @@ static inline __attribute__((always_inline)) void lumped_known_g(const sys *S, d
 /* s1 = sig + L1s f, s1' = sigv + L1v f */
 static inline __attribute__((always_inline)) void lumped_l1_g(const sys *S, const double *f, const double *sig,
 							       const double *sigv, double *s1, double *v1, const int ns,
-							       const int ng)
+							       const int ng, const int nv)
 {
 	v4 a[4], b[4];
 	for (int g = 0; g < ng; g++)
 		a[g] = *(const v4u *)(sig + 4 * g), b[g] = *(const v4u *)(sigv + 4 * g);
-	for (int j = 0; j < ns; j++) {
+	LUMPED_COLUMNS(j, g, {
 		const v4 fj = (v4){0.0} + f[j];
-		for (int g = 0; g < ng; g++)
-			a[g] += *(const v4u *)(S->L1T[j] + 4 * g) * fj, b[g] += *(const v4u *)(S->L1T[j] + MAXS + 4 * g) * fj;
-	}
+		a[g] += *(const v4u *)(S->L1T[j] + 4 * g) * fj, b[g] += *(const v4u *)(S->L1T[j] + MAXS + 4 * g) * fj;
+	});
 	for (int g = 0; g < ng; g++)
 		*(v4u *)(s1 + 4 * g) = a[g], *(v4u *)(v1 + 4 * g) = b[g];
 }
 
 /* S's s'' = M^-1 r with r = f - Ct s' - Kt s */
-static inline __attribute__((always_inline)) void lumped_accel_g(sys *S, const double *f, const int ns, const int ng)
+static inline __attribute__((always_inline)) void lumped_accel_g(sys *S, const double *f, const int ns, const int ng,
+								  const int nv)
 {
 	v4 a[4], r[MAXS / 4];
 	for (int g = 0; g < ng; g++)
 		a[g] = *(const v4u *)(f + 4 * g);
-	for (int j = 0; j < ns; j++) {
+	LUMPED_COLUMNS(j, g, {
 		const v4 vj = (v4){0.0} + S->sd[j], sj = (v4){0.0} + S->s[j];
-		for (int g = 0; g < ng; g++)
-			a[g] -= *(const v4u *)(S->RT[j] + 4 * g) * vj + *(const v4u *)(S->RT[MAXS + j] + 4 * g) * sj;
-	}
+		a[g] -= *(const v4u *)(S->RT[j] + 4 * g) * vj + *(const v4u *)(S->RT[MAXS + j] + 4 * g) * sj;
+	});
 	for (int g = 0; g < ng; g++)
 		r[g] = a[g], a[g] = (v4){0.0};
-	for (int j = 0; j < ns; j++) {
+	LUMPED_COLUMNS(j, g, {
 		const v4 rj = (v4){0.0} + r[j / 4][j % 4];
-		for (int g = 0; g < ng; g++)
-			a[g] += *(const v4u *)(S->MinvT[j] + 4 * g) * rj;
-	}
+		a[g] += *(const v4u *)(S->MinvT[j] + 4 * g) * rj;
+	});
 	for (int g = 0; g < ng; g++)
 		*(v4u *)(S->sa + 4 * g) = a[g];
 }
+#undef LUMPED_COLUMNS
 
 enum { LUMPED_KNOWN, LUMPED_L1, LUMPED_ACCEL };
 
 /* One of the three (ph) with the group count as a constant: ns <= MAXS
- * DOFs make 1..4 groups. */
+ * DOFs make 1..4 groups; nv as in lumped_known_g. */
 static inline __attribute__((always_inline)) void lumped(sys *S, const int ph, const double *f, const double *sig,
-							 const double *sigv, double *o1, double *o2, const int ns)
+							 const double *sigv, double *o1, double *o2, const int ns,
+							 const int nv)
 {
 #define LUMPED_G(ng)                                                                                                   \
-	(ph == LUMPED_KNOWN ? lumped_known_g(S, o1, o2, ns, ng)                                                        \
-	 : ph == LUMPED_L1  ? lumped_l1_g(S, f, sig, sigv, o1, o2, ns, ng)                                             \
-			    : lumped_accel_g(S, f, ns, ng))
+	(ph == LUMPED_KNOWN ? lumped_known_g(S, o1, o2, ns, ng, nv)                                                    \
+	 : ph == LUMPED_L1  ? lumped_l1_g(S, f, sig, sigv, o1, o2, ns, ng, nv)                                         \
+			    : lumped_accel_g(S, f, ns, ng, nv))
 	switch ((ns + 3) / 4) {
 	case 0:
 	case 1:
@@ -280,7 +291,7 @@ static inline __attribute__((always_inline)) void lumped(sys *S, const int ph, c
  * loop bounds and keeps the state in registers. Its phases are marked
  * below. */
 static inline __attribute__((always_inline)) int step_body(sys *S, double t, const int n, const int exact,
-							   const int ns)
+							   const int ns, const int nv)
 {
 	const int nl = S->nl;
 	solver_place_axles(S, t);
@@ -309,7 +320,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	 * s1 = sig + L1s f1, s1' = sigv + L1v f1, f1 = fk + sum_e e_d y_e . q1 */
 	double sig[MAXS] = {0.0}, sigv[MAXS] = {0.0}, fk[MAXS];
 	if (exact) {
-		lumped(S, LUMPED_KNOWN, NULL, NULL, NULL, sig, sigv, ns);
+		lumped(S, LUMPED_KNOWN, NULL, NULL, NULL, sig, sigv, ns, nv);
 		memset(fk, 0, sizeof(double) * ((ns + 3) & ~3)); /* as far as the lumped products read */
 	} else {
 		for (int i = 0; i < ns; i++) {
@@ -355,7 +366,7 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	 * exact: + k s1_d + c s1'_d of the known part */
 	double EinvRs[MAXS], s1k[MAXS], v1k[MAXS];
 	if (exact)
-		lumped(S, LUMPED_L1, fk, sig, sigv, s1k, v1k, ns);
+		lumped(S, LUMPED_L1, fk, sig, sigv, s1k, v1k, ns, nv);
 	else
 		apply_einv(S, Rs, EinvRs);
 	for (int e = 0; e < nl; e++) {
@@ -441,8 +452,8 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 	if (exact) {
 		for (int a = 0; a < na; a++)
 			fk[S->lk[act[a]].dof] += dot(n, S->y[act[a]], qn);
-		lumped(S, LUMPED_L1, fk, sig, sigv, S->s, S->sd, ns);
-		lumped(S, LUMPED_ACCEL, fk, NULL, NULL, NULL, NULL, ns);
+		lumped(S, LUMPED_L1, fk, sig, sigv, S->s, S->sd, ns, nv);
+		lumped(S, LUMPED_ACCEL, fk, NULL, NULL, NULL, NULL, ns, nv);
 		memcpy(S->fl, fk, sizeof(double) * ns);
 	} else {
 		for (int a = 0; a < na; a++)
@@ -487,21 +498,40 @@ static inline __attribute__((always_inline)) int step_body(sys *S, double t, con
 /* The step with the padded mode count known at compile time for the usual
  * sizes: loops of fixed length unroll and vectorise without tails. */
 /* The exact step for a padded mode count n and ns lumped DOFs fixed at
- * compile time where they are usual (a quarter car with or without a TMD). */
+ * compile time where they are usual (a quarter car with or without a TMD,
+ * truck5 with one). */
 static inline __attribute__((always_inline)) int step_exact_n(sys *S, double t, const int n)
 {
 	switch (S->ns) {
 	case 2:
-		return step_body(S, t, n, 1, 2);
+		return step_body(S, t, n, 1, 2, -1);
 	case 3:
-		return step_body(S, t, n, 1, 3);
+		return step_body(S, t, n, 1, 3, -1);
 	default:
-		return step_body(S, t, n, 1, S->ns);
+		return step_body(S, t, n, 1, S->ns, -1);
+	}
+}
+
+/* The same for truck5 with a TMD (8 + 1 lumped DOFs in uncoupled blocks),
+ * on its own so that the quarter car's code stays as it was. */
+SOLVER_HOT static __attribute__((noinline)) int step_exact_truck(sys *S, double t)
+{
+	switch (S->np) {
+	case 8:
+		return step_body(S, t, 8, 1, 9, 8);
+	case 12:
+		return step_body(S, t, 12, 1, 9, 8);
+	case 16:
+		return step_body(S, t, 16, 1, 9, 8);
+	default:
+		return step_body(S, t, S->np, 1, 9, 8);
 	}
 }
 
 SOLVER_HOT static int step_exact(sys *S, double t)
 {
+	if (S->ns == 9 && S->nv == 8 && S->lblock)
+		return step_exact_truck(S, t);
 	switch (S->np) {
 	case 4:
 		return step_exact_n(S, t, 4);
@@ -514,7 +544,7 @@ SOLVER_HOT static int step_exact(sys *S, double t)
 	case 20:
 		return step_exact_n(S, t, 20);
 	default:
-		return step_body(S, t, S->np, 1, S->ns);
+		return step_body(S, t, S->np, 1, S->ns, -1);
 	}
 }
 
@@ -522,17 +552,17 @@ SOLVER_HOT static int step_newmark(sys *S, double t)
 {
 	switch (S->np) {
 	case 4:
-		return step_body(S, t, 4, 0, S->ns);
+		return step_body(S, t, 4, 0, S->ns, -1);
 	case 8:
-		return step_body(S, t, 8, 0, S->ns);
+		return step_body(S, t, 8, 0, S->ns, -1);
 	case 12:
-		return step_body(S, t, 12, 0, S->ns);
+		return step_body(S, t, 12, 0, S->ns, -1);
 	case 16:
-		return step_body(S, t, 16, 0, S->ns);
+		return step_body(S, t, 16, 0, S->ns, -1);
 	case 20:
-		return step_body(S, t, 20, 0, S->ns);
+		return step_body(S, t, 20, 0, S->ns, -1);
 	default:
-		return step_body(S, t, S->np, 0, S->ns);
+		return step_body(S, t, S->np, 0, S->ns, -1);
 	}
 }
 

@@ -40,6 +40,14 @@ static int lumped_exact(sys *S, double dt)
 		if (propagator_block_make_pair(nb, MAXS, &Mt[b][b], &S->Kt[b][b], &S->Ct[b][b], dt, &out, &half))
 			return 1;
 	}
+	const double(*const mats[])[MAXS] = {S->Lss, S->Lsv, S->L0s, S->L1s, S->Lvs,  S->Lvv,
+					       S->L0v, S->L1v, S->Kt,  S->Ct,  S->Minv};
+	S->lblock = 1;
+	for (size_t k = 0; k < sizeof mats / sizeof *mats; k++)
+		for (int i = 0; i < S->ns; i++)
+			for (int j = 0; j < S->ns; j++)
+				if (mats[k][i][j] != 0.0 && i != j && (i >= S->nv || j >= S->nv))
+					S->lblock = 0;
 	for (int j = 0; j < S->ns; j++)
 		for (int i = 0; i < S->ns; i++) {
 			S->LaT[j][i] = S->Lss[i][j], S->LaT[MAXS + j][i] = S->Lsv[i][j];

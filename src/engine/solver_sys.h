@@ -51,6 +51,9 @@ typedef struct {
 	double Lvs[MAXS][MAXS], Lvv[MAXS][MAXS], L0v[MAXS][MAXS], L1v[MAXS][MAXS];
 	double Kt[MAXS][MAXS], Ct[MAXS][MAXS], Minv[MAXS][MAXS];
 	double fl[MAXS];
+	/* 1 when all of these are zero outside the vehicle's block (rows and
+	 * columns 0..nv-1) and each TMD's diagonal entry */
+	int lblock;
 	/* the exact step's lumped products column by column, each column's rows
 	 * padded to a multiple of 4 (zeros beyond ns): LaT[k MAXS + j] is column
 	 * j of Lss, Lsv, L0s (k = 0, 1, 2) in rows 0..ns-1 and of Lvs, Lvv, L0v
