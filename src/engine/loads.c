@@ -49,9 +49,12 @@ void loads_init(loads *ld, const vbix_model *m, int envelope)
 	}
 }
 
-HOT_SAME_BITS void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
+/* loads_correction for n (padded) modes known at compile time. */
+static inline __attribute__((always_inline)) void correction_n(const loads *ld, const loads_forces *F,
+							      const double *restrict q, double *restrict dq,
+							      const int n)
 {
-	const int n = ld->np, nf = F->n; /* element-wise: the padding too */
+	const int nf = F->n; /* element-wise: the padding too */
 	const double *inv = ld->inv_kq;
 	if (nf == 0) {
 		for (int j = 0; j < n; j++)
@@ -84,11 +87,59 @@ HOT_SAME_BITS void loads_correction(const loads *ld, const loads_forces *F, cons
 		dq[j] = q[j] - (qs[j] + Pl * gl[j]) * inv[j];
 }
 
-/* The static moment and shear at x of the loads F on a span L, one pass. */
-static void static_effects(double L, const loads_forces *F, double x, double *M, double *V)
+/* Calls body(n) with the padded mode count np as a compile-time constant
+ * for the usual sizes. */
+#define LOADS_DISPATCH(np, body)                                                                                       \
+	switch (np) {                                                                                                  \
+	case 4:                                                                                                        \
+		body(4);                                                                                               \
+		break;                                                                                                 \
+	case 8:                                                                                                        \
+		body(8);                                                                                               \
+		break;                                                                                                 \
+	case 12:                                                                                                       \
+		body(12);                                                                                              \
+		break;                                                                                                 \
+	case 16:                                                                                                       \
+		body(16);                                                                                              \
+		break;                                                                                                 \
+	default:                                                                                                       \
+		body(np);                                                                                              \
+		break;                                                                                                 \
+	}
+
+HOT_SAME_BITS void loads_correction(const loads *ld, const loads_forces *F, const double *restrict q, double *restrict dq)
 {
-	double m = 0.0, v = 0.0;
-	for (int f = 0; f < F->n; f++) {
+#define CORRECTION(n) correction_n(ld, F, q, dq, n)
+	LOADS_DISPATCH(ld->np, CORRECTION)
+#undef CORRECTION
+}
+
+/* The static moment and shear at x of the loads F on a span L, one pass;
+ * with na > 0, *ms the static moment at x of the first na forces' static
+ * loads fs (as loads_static_moment). */
+static inline __attribute__((always_inline)) void static_effects_with(double L, const loads_forces *F, double x,
+								     const double *fs, int na, double *M,
+								     double *V, double *ms)
+{
+	double m = 0.0, v = 0.0, st = 0.0;
+	const double Lx = L - x;
+	for (int f = 0; f < na; f++) {
+		const double xf = F->x[f], P = F->f[f];
+		if (xf >= x) {
+			const double Lf = L - xf;
+			m += P * x * Lf;
+			v += P * Lf;
+			st += fs[f] * (x * Lf);
+		} else {
+			m += P * xf * Lx;
+			v -= P * xf;
+			st += fs[f] * (xf * Lx);
+		}
+	}
+	if (na > 0)
+		*ms = st / L;
+	for (int f = na; f < F->n; f++) {
 		const double xf = F->x[f], P = F->f[f];
 		if (xf >= x) { /* the load right of the section */
 			m += P * x * (L - xf);
@@ -100,6 +151,11 @@ static void static_effects(double L, const loads_forces *F, double x, double *M,
 	}
 	*M = m / L;
 	*V = v / L;
+}
+
+static void static_effects(double L, const loads_forces *F, double x, double *M, double *V)
+{
+	static_effects_with(L, F, x, NULL, 0, M, V, NULL);
 }
 
 double loads_static_moment(double L, const loads_forces *F, double x)
@@ -142,4 +198,36 @@ void loads_envelope_point(const loads *ld, const loads_forces *F, const double *
 	dot_pair(ld->np, dq, ld->eb2[i], ld->eb3[i], d);
 	*M = ms + d[0];
 	*V = vs + d[1];
+}
+
+/* loads_values for n (padded) modes known at compile time. */
+static inline __attribute__((always_inline)) void values_n(const loads *ld, const loads_forces *F,
+							  const double *restrict q, int nenv, const double *fs, int na,
+							  double *restrict vals, double *ms, const int n)
+{
+	double dq[LOADS_NP], ss = 0.0, d[2];
+	correction_n(ld, F, q, dq, n);
+	for (int c = 0; c < ld->nsec; c++) {
+		double *v = vals + 2 * c;
+		static_effects_with(ld->L, F, ld->xs[c], fs, c ? 0 : na, &v[0], &v[1], &ss);
+		dot_pair(n, dq, ld->b2[c], ld->b3[c], d);
+		v[0] += d[0], v[1] += d[1];
+	}
+	if (na > 0)
+		*ms = ss;
+	vals += 2 * ld->nsec;
+	for (int i = 0; i < nenv; i++) {
+		double *v = vals + 2 * i;
+		static_effects(ld->L, F, ld->ex[i], &v[0], &v[1]);
+		dot_pair(n, dq, ld->eb2[i], ld->eb3[i], d);
+		v[0] += d[0], v[1] += d[1];
+	}
+}
+
+HOT_SAME_BITS void loads_values(const loads *ld, const loads_forces *F, const double *restrict q, int nenv,
+				const double *fs, int na, double *restrict vals, double *ms)
+{
+#define VALUES(n) values_n(ld, F, q, nenv, fs, na, vals, ms, n)
+	LOADS_DISPATCH(ld->np, VALUES)
+#undef VALUES
 }

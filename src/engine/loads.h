@@ -63,6 +63,14 @@ double loads_static_shear(double L, const loads_forces *F, double x);
  * (the shear comes almost free with the moment: both are always given). */
 void loads_section(const loads *ld, const loads_forces *F, const double *dq, int k, double *M, double *V);
 
+/* The load effects of the loads F with the modal coordinates q (padded):
+ * vals[2 c] the moment (N m) and vals[2 c + 1] the shear (N) at section c
+ * as loads_section, then at the first nenv envelope points as
+ * loads_envelope_point; with na > 0, *ms the static moment at section 0
+ * of the first na forces' static loads fs (as loads_static_moment). */
+void loads_values(const loads *ld, const loads_forces *F, const double *restrict q, int nenv, const double *fs, int na,
+		  double *restrict vals, double *ms);
+
 /* Moment and shear at envelope point i. */
 void loads_envelope_point(const loads *ld, const loads_forces *F, const double *dq, int i, double *M, double *V);
 

@@ -94,20 +94,13 @@ int out_load_count(const out_state *o)
 
 void out_load_values(const out_state *o, const out_sample *s, double *vals)
 {
-	const loads *ld = &o->ld;
 	const loads_forces F = {s->nforce, s->force_x, s->force, s->force_g};
-	double dq[LOADS_NP];
-	loads_correction(ld, &F, s->q, dq);
-	for (int c = 0; c < ld->nsec; c++)
-		loads_section(ld, &F, dq, c, &vals[2 * c], &vals[2 * c + 1]);
-	if (!o->env)
-		return;
-	vals += 2 * ld->nsec;
-	for (int i = 0; i < ld->nenv; i++)
-		loads_envelope_point(ld, &F, dq, i, &vals[2 * i], &vals[2 * i + 1]);
+	loads_values(&o->ld, &F, s->q, o->env ? o->ld.nenv : 0, NULL, 0, vals, NULL);
 }
 
-void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_passage)
+/* out_loads_take without the static moment, which ms (N m, NULL: none)
+ * holds already. */
+static void take_values(out_state *o, out_sample *s, const double *vals, int in_passage, const double *ms)
 {
 	const loads *ld = &o->ld;
 	vbix_case_result *res = o->res;
@@ -117,8 +110,15 @@ void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_pass
 			res->crack_moment[c - 1] = vals[2 * c];
 	if (in_passage && s->naxle_force > 0) {
 		/* the axles' static loads where they stand: the moment's DAF */
-		const loads_forces A = {s->naxle_force, s->force_x, s->axle_static, s->force_g};
-		out_static_moment(o, &A);
+		double m;
+		if (ms)
+			m = fabs(*ms);
+		else {
+			const loads_forces A = {s->naxle_force, s->force_x, s->axle_static, s->force_g};
+			m = fabs(loads_static_moment(ld->L, &A, ld->xs[0]));
+		}
+		if (m > res->static_moment)
+			res->static_moment = m;
 	}
 	vbix_envelope *e = o->env;
 	if (!e)
@@ -137,6 +137,11 @@ void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_pass
 	}
 }
 
+void out_loads_take(out_state *o, out_sample *s, const double *vals, int in_passage)
+{
+	take_values(o, s, vals, in_passage, NULL);
+}
+
 void out_static_moment(out_state *o, const loads_forces *A)
 {
 	const double ms = fabs(loads_static_moment(o->ld.L, A, o->ld.xs[0]));
@@ -146,9 +151,12 @@ void out_static_moment(out_state *o, const loads_forces *A)
 
 void out_loads(out_state *o, out_sample *s, int in_passage)
 {
-	double vals[OUT_MAXLOADS];
-	out_load_values(o, s, vals);
-	out_loads_take(o, s, vals, in_passage);
+	/* the static moment in the same pass over the axles as section 0's */
+	double vals[OUT_MAXLOADS], ms;
+	const int na = in_passage ? s->naxle_force : 0;
+	const loads_forces F = {s->nforce, s->force_x, s->force, s->force_g};
+	loads_values(&o->ld, &F, s->q, o->env ? o->ld.nenv : 0, s->axle_static, na, vals, &ms);
+	take_values(o, s, vals, in_passage, na ? &ms : NULL);
 }
 
 void out_section_peak(out_state *o, const loads_forces *F, const double *dq, int c, double t)

@@ -12,8 +12,11 @@
  * vehicle's weight less its inertia forces, F_c = P - sum_ij M_ij a_j
  * (equilibrium of the vehicle, exact at every step). Several: the tyre's
  * own force P + k (y - w - r) + c (y' - w' - r'), w the beam under it (0 on
- * the rigid road). P for a bare moving force. */
-static double axle_force(const sys *S, int e)
+ * the rigid road). P for a bare moving force. With own_fl, the step's
+ * link forces fl = k (w + r) + c (w' + r') on the lumped DOFs hold the
+ * beam's and road's part already (the exact step's state, where the axle
+ * has a DOF of its own: the wheel DOFs follow each other, vehicle.c). */
+static inline __attribute__((always_inline)) double axle_force(const sys *S, int e, const int own_fl)
 {
 	const link *l = &S->lk[e];
 	double f = l->load;
@@ -27,6 +30,9 @@ static double axle_force(const sys *S, int e)
 				f -= dot(S->nv, S->Mv[i], S->sa);
 		return f;
 	}
+	const int d = l->dof;
+	if (own_fl && d == S->m->veh.wheel_dof + e)
+		return f + (l->k * S->s[d] + l->c * S->sd[d] - S->fl[d]);
 	return solver_link_force(S, e);
 }
 
@@ -104,7 +110,9 @@ INLINE_COPIES static void keep_sample(sys *S, double t, const double *fa, const 
 	S->have_prev = 1;
 }
 
-void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, double *amin)
+/* solver_sample; own_fl: S->fl is the exact step's (axle_force). */
+static inline __attribute__((always_inline)) void sample(sys *S, double t, out_sample *smp, solver_sample_buf *b,
+							 double *amin, const int own_fl)
 {
 	const vehicle_desc *veh = &S->m->veh;
 	/* every field set below: no zero-fill of the whole struct on each step */
@@ -122,7 +130,7 @@ void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, doub
 	double total = 0.0;
 	for (int e = 0; e < S->nax; e++) {
 		const link *l = &S->lk[e];
-		const double f = b->fa[e] = axle_force(S, e);
+		const double f = b->fa[e] = axle_force(S, e, own_fl);
 		total += f;
 		if (!l->on_beam)
 			continue;
@@ -155,6 +163,11 @@ void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, doub
 	smp->nforce = nf;
 	smp->force_x = b->fx, smp->force = b->ff, smp->force_g = b->fg, smp->axle_static = b->fs;
 	smp->load_vals = NULL;
+}
+
+void solver_sample(sys *S, double t, out_sample *smp, solver_sample_buf *b, double *amin)
+{
+	sample(S, t, smp, b, amin, 0);
 }
 
 void solver_sample_loads(sys *S, const out_state *o, double t, out_sample *smp, solver_sample_buf *b, double *lv)
@@ -274,7 +287,10 @@ int solver_record(sys *S, out_state *o, double t, long k, int in_passage, double
 {
 	out_sample smp;
 	solver_sample_buf b;
-	solver_sample(S, t, &smp, &b, amin);
+	if (S->exact)
+		sample(S, t, &smp, &b, amin, 1);
+	else
+		solver_sample(S, t, &smp, &b, amin);
 	const double *ftmd = b.ff + smp.nforce - S->ntmd;
 	if (in_passage && S->have_prev && o->with_loads)
 		cross_sections(S, o, t, b.fa, ftmd);
