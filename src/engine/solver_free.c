@@ -21,23 +21,38 @@
  * fc, the axles' forces, the strokes, the load effects). On a rough road
  * the vehicle is driven by it: the road under the axles at both ends of
  * the step enters as u0 and u1. */
+/* Groups of 4 rows g0 <= g < g0 + ng of a map, all over the nv groups of
+ * 4 columns from c0: their coefficients a, 4 nv a row, row after row. */
+typedef struct {
+	int g0, ng, c0, nv;
+	const double *a;
+} free_seg;
+
 typedef struct {
 	int nz, ny, rows; /* rows: nz + ny padded with zero rows to a multiple of 4 */
 	int zv, yb;       /* where the vehicle's block starts in z and the bridge's outputs in y */
 	int nu, nx, nxp;  /* the road (r, r') under each axle, nu values (0 on a smooth road), and the
 			   * map's input x = (z0, u0, u1) of the step from t0 to t1, nx values, padded to nxp */
 	int nax, ntmd, nloads;
+	int dense; /* the map taken in full (affine), else run by run (affine_segs) */
 	double *A, *b;
 	/* each group of 4 rows g only has non-zero coefficients in the groups
 	 * of 4 columns lo[g] <= j < hi[g] */
 	int *lo, *hi;
+	/* for the larger maps (affine_segs), the runs of groups of rows over
+	 * the same groups of columns, the state's apart from the outputs', each
+	 * with its coefficients packed (NULL for the smaller) */
+	free_seg *seg;
+	int nseg;
+	double *Ap;
 	/* the outputs at the middle of the step, y = Am x + bm (rows 4-padded
 	 * ny, nxp columns), when the outputs refine the free phase's peaks on
 	 * them (out_state.mid_free; smooth road); NULL otherwise */
 	double *Am, *bm;
 } free_map;
 
-/* the largest map (groups of 4 columns) that affine takes in full */
+/* the smallest and largest maps (groups of 4 columns) that affine takes in full */
+#define AFFINE_DENSE_MIN 6
 #define AFFINE_DENSE_MAX 8
 
 /* The outputs y: first the vehicle's (the body's and the wheel's peaks,
@@ -72,13 +87,13 @@ static void peaks_from_y(const free_map *fm, const double *y, double *val)
 	memcpy(val + VBIX_MOMENT, yb + VBIX_BODY_DISP, sizeof(double) * (VBIX_NPEAK - VBIX_MOMENT));
 }
 
-/* z = (q, q', the TMDs' s and s', the vehicle's s and s' from zv): once
- * the axles are off the span the bridge with its TMDs and the vehicle are
- * two uncoupled blocks, each in consecutive columns of the map (zeros
- * between them). */
-static void get_z(const sys *S, int zv, double *z)
+/* z = (q, q', the TMDs' s and s', the vehicle's s and s' from fm's zv;
+ * nz values): once the axles are off the span the bridge with its TMDs
+ * and the vehicle are two uncoupled blocks, each in consecutive columns of
+ * the map (zeros between them and after them). */
+static void get_z(const sys *S, const free_map *fm, double *z)
 {
-	const int n = S->n, nv = S->nv, nt = S->ntmd;
+	const int n = S->n, nv = S->nv, nt = S->ntmd, zv = fm->zv;
 	memcpy(z, S->q, sizeof(double) * n);
 	memcpy(z + n, S->qd, sizeof(double) * n);
 	memcpy(z + 2 * n, S->s + nv, sizeof(double) * nt);
@@ -87,6 +102,8 @@ static void get_z(const sys *S, int zv, double *z)
 		z[i] = 0.0;
 	memcpy(z + zv, S->s, sizeof(double) * nv);
 	memcpy(z + zv + nv, S->sd, sizeof(double) * nv);
+	for (int i = zv + 2 * nv; i < fm->nz; i++)
+		z[i] = 0.0;
 }
 
 static void put_z(sys *S, int zv, const double *z)
@@ -127,6 +144,25 @@ static void set_road(sys *S, const double *u, int nu)
 		S->lk[a].r = u[2 * a], S->lk[a].rd = u[2 * a + 1];
 }
 
+/* The vehicle's place and speed at t (s) into *x and *v and the road
+ * (r, r') under each axle (nu values; none on a smooth road, rg NULL) into
+ * u and u_next, as solver_place_axles finds them: all the free phase needs
+ * of it, the axles being off the span. */
+static void free_road(const sys *S, const road_grid *rg, double t, double *x, double *v, double *u, double *u_next,
+		      int nu)
+{
+	const vbix_model *m = S->m;
+	vehicle_motion(m->p.x0, m->p.v0, m->p.acc, &m->kin, t, x, v);
+	for (int a = 0; 2 * a < nu; a++) {
+		const double xa = *x - S->lk[a].d;
+		double r, drdx;
+		if (!road_grid_at(rg, xa, &r, &drdx))
+			road_at(m->road, xa, &r, &drdx);
+		u[2 * a] = u_next[2 * a] = r;
+		u[2 * a + 1] = u_next[2 * a + 1] = *v * drdx;
+	}
+}
+
 /* The groups of 4 columns of each group of 4 rows of fm->A with a
  * non-zero coefficient, from the first (lo) to one past the last (hi);
  * lo = hi = 0 for zero rows. */
@@ -151,12 +187,39 @@ static int map_ranges(free_map *fm)
 	return VBIX_OK;
 }
 
+/* For a map that affine does not take in full, its runs of groups of rows
+ * (map_ranges) with their coefficients packed, for affine_segs: a run
+ * ends where the groups of columns change and where the state's rows end. */
+static int map_segs(free_map *fm)
+{
+	const int nxp = fm->nxp, ng = fm->rows / 4;
+	if (fm->dense)
+		return VBIX_OK;
+	size_t na = 0;
+	for (int g = 0; g < ng; g++)
+		na += 16 * (size_t)(fm->hi[g] - fm->lo[g]);
+	fm->seg = malloc(sizeof *fm->seg * (size_t)ng);
+	fm->Ap = malloc(sizeof(double) * (na ? na : 1));
+	if (!fm->seg || !fm->Ap)
+		return VBIX_ENOMEM;
+	double *a = fm->Ap;
+	for (int g = 0; g < ng; g++) {
+		const int c0 = fm->lo[g], nv = fm->hi[g] - c0;
+		if (!g || 4 * g == fm->nz || c0 != fm->seg[fm->nseg - 1].c0 || nv != fm->seg[fm->nseg - 1].nv)
+			fm->seg[fm->nseg++] = (free_seg){g, 0, c0, nv, a};
+		fm->seg[fm->nseg - 1].ng++;
+		for (int r = 4 * g; r < 4 * g + 4; r++, a += 4 * nv)
+			memcpy(a, fm->A + (size_t)r * (size_t)nxp + 4 * (size_t)c0, sizeof(double) * 4 * (size_t)nv);
+	}
+	return VBIX_OK;
+}
+
 /* Column i of a state's map Z (rows ldz apart) from w's state after
  * probe i, less the constant part z0 that probe -1 (the zero input) gave
  * (x: room for the state). */
 static void probe_column(const sys *w, const free_map *fm, int i, double *x, double *Z, int ldz, double *z0)
 {
-	get_z(w, fm->zv, x);
+	get_z(w, fm, x);
 	for (int r = 0; r < fm->nz; r++) {
 		if (i < 0)
 			z0[r] = x[r];
@@ -188,16 +251,19 @@ static void outputs_of(const free_map *fm, const double *restrict C, const doubl
 
 /* The map's layout for S and the outputs o: where its blocks lie in its
  * input and its rows. Where the map is taken group by group
- * (affine_sparse), the bridge's block of z and the vehicle's outputs are
- * padded with zeros to a multiple of 4, so that no group of 4 rows or
- * columns mixes the bridge and the vehicle. */
+ * (affine_segs), the bridge's block of z, the vehicle's and the vehicle's
+ * outputs are padded with zeros to a multiple of 4, so that no group of 4
+ * rows or columns mixes the bridge and the vehicle or the state and the
+ * outputs. */
 static void map_layout(const sys *S, const out_state *o, free_map *fm)
 {
 	const int nb = 2 * (S->n + S->ntmd), nu = S->m->road ? 2 * S->nax : 0;
-	const int pad = nb + 2 * S->nv + 2 * nu > 4 * AFFINE_DENSE_MAX;
+	const int nx = (nb + 2 * S->nv + 2 * nu + 3) / 4;
+	fm->dense = nx >= AFFINE_DENSE_MIN && nx <= AFFINE_DENSE_MAX;
+	const int pad = !fm->dense;
 	fm->nu = nu, fm->nax = S->nax, fm->ntmd = S->ntmd;
 	fm->zv = pad ? (nb + 3) & ~3 : nb;
-	fm->nz = fm->zv + 2 * S->nv;
+	fm->nz = pad ? (fm->zv + 2 * S->nv + 3) & ~3 : fm->zv + 2 * S->nv;
 	fm->nx = fm->nz + 2 * nu, fm->nxp = (fm->nx + 3) & ~3;
 	fm->yb = pad ? ((fm->nz + Y_FA + S->nax + 3) & ~3) - fm->nz : Y_FA + S->nax;
 	fm->nloads = o->with_loads ? out_load_count(o) : 0;
@@ -277,13 +343,15 @@ static int map_make(sys *S, const out_state *o, free_map *fm, double t1)
 	}
 	if (!rc)
 		rc = map_ranges(fm);
+	if (!rc)
+		rc = map_segs(fm);
 	free(copy), free(smooth), free(x), free(y), free(C), free(c), free(Zm), free(zm);
 	return rc;
 }
 
 static void map_free(free_map *fm)
 {
-	free(fm->A), free(fm->b), free(fm->lo), free(fm->hi), free(fm->Am), free(fm->bm);
+	free(fm->A), free(fm->b), free(fm->lo), free(fm->hi), free(fm->Am), free(fm->bm), free(fm->seg), free(fm->Ap);
 }
 
 typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
@@ -319,30 +387,57 @@ static inline __attribute__((always_inline)) void affine_n(int rows, const doubl
 	}
 }
 
-/* out = A x + b over fm's rows, four at a time, each group over the
- * columns where it has non-zero coefficients only (x padded with zeros):
- * for the larger maps, where x does not fit in registers and about half
- * the coefficients are zero (the bridge's and the vehicle's blocks). */
-static inline __attribute__((always_inline)) void affine_sparse(const free_map *fm, const double *restrict x,
-								 double *restrict out)
+/* the largest run (groups of 4 columns) that affine_run holds in registers */
+#define AFFINE_RUN_MAX 12
+
+/* out = A x + b over the ng groups of 4 rows of a run (free_seg: its
+ * packed coefficients a; b and out from its first row, x from its first
+ * column), four rows at a time: x held in registers (held, nv fixed at
+ * compile time) or read again for each group. */
+static inline __attribute__((always_inline)) void affine_run(int ng, const double *restrict a, const double *restrict b,
+							    const double *restrict x, double *restrict out, const int nv,
+							    const int held)
 {
-	const int nxp = fm->nxp, ng = fm->rows / 4;
-	const int *restrict lo = fm->lo, *restrict hi = fm->hi;
-	for (int g = 0; g < ng; g++) {
-		const double *restrict a0 = fm->A + (size_t)g * 4 * (size_t)nxp, *restrict a1 = a0 + nxp,
-				       *restrict a2 = a1 + nxp, *restrict a3 = a2 + nxp;
+	v4 xv[AFFINE_RUN_MAX];
+	for (int j = 0; held && j < nv; j++)
+		xv[j] = *(const v4u *)(x + 4 * j);
+	for (int g = 0; g < ng; g++, a += 16 * nv, b += 4, out += 4) {
 		v4 s[4] = {{0.0}};
-		for (int k = 4 * lo[g], ke = 4 * hi[g]; k < ke; k += 4) {
-			const v4 xk = *(const v4u *)(x + k);
-			s[0] += *(const v4u *)(a0 + k) * xk, s[1] += *(const v4u *)(a1 + k) * xk;
-			s[2] += *(const v4u *)(a2 + k) * xk, s[3] += *(const v4u *)(a3 + k) * xk;
-		}
-		sums4(s, fm->b + 4 * g, out + 4 * g);
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < nv; j++) {
+				const v4 aij = *(const v4u *)(a + 4 * (i * nv + j)), xj = held ? xv[j] : (v4) * (const v4u *)(x + 4 * j);
+				s[i] = j ? s[i] + aij * xj : aij * xj;
+			}
+		sums4(s, b, out);
 	}
 }
 
-/* out = fm's A x + b; x padded with zeros: the maps of up to
- * AFFINE_DENSE_MAX groups of 4 columns in full, the larger by groups. */
+/* z1 and y from fm's A x + b, run by run (map_segs; x padded with zeros):
+ * for the larger maps, where about half the coefficients are zero (the
+ * bridge's and the vehicle's blocks). */
+SOLVER_HOT static void affine_segs(const free_map *fm, const double *restrict x, double *restrict z1, double *restrict y)
+{
+	for (const free_seg *s = fm->seg, *e = s + fm->nseg; s < e; s++) {
+		const double *b = fm->b + 4 * s->g0, *xs = x + 4 * s->c0;
+		double *out = 4 * s->g0 < fm->nz ? z1 + 4 * s->g0 : y + 4 * s->g0 - fm->nz;
+#define AFFINE_RUN(n)                                          \
+	case n:                                                \
+		affine_run(s->ng, s->a, b, xs, out, n, 1); \
+		break
+		switch (s->nv) {
+			AFFINE_RUN(0); AFFINE_RUN(1); AFFINE_RUN(2); AFFINE_RUN(3); AFFINE_RUN(4);
+			AFFINE_RUN(5); AFFINE_RUN(6); AFFINE_RUN(7); AFFINE_RUN(8); AFFINE_RUN(9);
+			AFFINE_RUN(10); AFFINE_RUN(11); AFFINE_RUN(12);
+		default:
+			affine_run(s->ng, s->a, b, xs, out, s->nv, 0);
+			break;
+		}
+#undef AFFINE_RUN
+	}
+}
+
+/* out = fm's A x + b for the maps of up to AFFINE_DENSE_MAX groups of 4
+ * columns, in full (x padded with zeros). */
 SOLVER_HOT static void affine(const free_map *fm, const double *x, double *out)
 {
 	switch (fm->nxp / 4) {
@@ -352,11 +447,8 @@ SOLVER_HOT static void affine(const free_map *fm, const double *x, double *out)
 	case 7:
 		affine_n(fm->rows, fm->A, fm->b, x, out, 7);
 		break;
-	case 8:
-		affine_n(fm->rows, fm->A, fm->b, x, out, 8);
-		break;
 	default:
-		affine_sparse(fm, x, out);
+		affine_n(fm->rows, fm->A, fm->b, x, out, 8);
 		break;
 	}
 }
@@ -405,7 +497,7 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 	/* the state the free phase starts from: the probes may take S's */
 	double z0[2 * (NP + MAXS) + 3], u0[2 * VEHICLE_MAX_AXLES];
 	map_layout(S, o, &fm);
-	get_z(S, fm.zv, z0);
+	get_z(S, &fm, z0);
 	get_road(S, u0);
 	int rc = map_make(S, o, &fm, t0 + dt);
 	const int nz = fm.nz, nu = fm.nu;
@@ -434,28 +526,30 @@ INLINE_COPIES int solver_free_run(sys *S, out_state *o, long k_first, long k_las
 	smp.nmodes = S->n;
 	smp.phi_obs = S->phi_obs;
 	smp.load_vals = stroke + fm.ntmd;
+	const road_grid *rg = nu ? road_grid_of(S->m->road) : NULL;
 	for (long k = k_first; k <= k_last && !rc; k++) {
 		const double t = t0 + (double)(k - k_first + 1) * dt;
 		double *restrict xn = fd.x[(k + 1) % 3];
 		x = fd.x[k % 3];
-		solver_place_axles(S, t);
-		if (nu)
-			get_road(S, x + nz + nu);
-		affine(&fm, x, out);
-		for (int i = 0; i < nz; i++)
-			xn[i] = out[i];
-		for (int i = 0; i < nu; i++)
-			xn[nz + i] = x[nz + nu + i];
+		free_road(S, rg, t, &smp.x, &smp.v, x + nz + nu, xn + nz, nu);
+		if (fm.dense) {
+			affine(&fm, x, out);
+			for (int i = 0; i < nz; i++)
+				xn[i] = out[i];
+		} else
+			affine_segs(&fm, x, xn, out + nz);
 		fd.k_last = k;
-		smp.t = t, smp.x = S->x_ref, smp.v = S->v_ref;
+		smp.t = t;
 		smp.tmd_disp = xn + 2 * S->n;
 		smp.q = xn;
 		peaks_from_y(&fm, y, smp.val);
 		smp.fc = y[Y_FC];
 		rc = out_record(o, &smp, k, 0, err);
 	}
-	if (!rc)
+	if (!rc) {
+		solver_place_axles(S, t0 + (double)(k_last - k_first + 1) * dt);
 		put_z(S, fm.zv, fd.x[(k_last + 1) % 3]);
+	}
 	o->mid = mid, o->mid_ctx = mid_ctx;
 	free(xb), free(out);
 	map_free(&fm);
