@@ -41,6 +41,12 @@ typedef struct {
 	 * Dinv = b1 and alpha = c1 / b1, so that q1' = alpha q1 + beta; F the
 	 * modal force at the current step, N. Newmark: alpha = a1. */
 	int exact;
+	/* 1 when Lss..Minv below are zero outside the vehicle's block (rows and
+	 * columns 0..nv-1) and each TMD's diagonal entry. Here, in exact's
+	 * padding, so that the arrays keep their offsets: an int among them
+	 * moved LaT.. by 8 bytes and the quarter car's step ran 6-9 % slower
+	 * (bench); forcing every array to 32 bytes was slower still */
+	int lblock;
 	double pa11[NP], pa12[NP], pb0[NP], pa21[NP], pa22[NP], pc0[NP], alpha[NP], iMq[NP];
 	double F[NP];
 	/* exact stepping of the lumped DOFs (propagator_block_make): over dt,
@@ -51,9 +57,6 @@ typedef struct {
 	double Lvs[MAXS][MAXS], Lvv[MAXS][MAXS], L0v[MAXS][MAXS], L1v[MAXS][MAXS];
 	double Kt[MAXS][MAXS], Ct[MAXS][MAXS], Minv[MAXS][MAXS];
 	double fl[MAXS];
-	/* 1 when all of these are zero outside the vehicle's block (rows and
-	 * columns 0..nv-1) and each TMD's diagonal entry */
-	int lblock;
 	/* the exact step's lumped products column by column, each column's rows
 	 * padded to a multiple of 4 (zeros beyond ns): LaT[k MAXS + j] is column
 	 * j of Lss, Lsv, L0s (k = 0, 1, 2) in rows 0..ns-1 and of Lvs, Lvv, L0v
