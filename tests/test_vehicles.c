@@ -451,15 +451,16 @@ static double beam_static(double P, double a, double x, double L, double EI)
 
 /* A two-axle truck braking to a stop with both axles on the intact span,
  * then a long damped free phase: the beam comes to rest in the static
- * deflection of its axle loads, the influence-line sum (20 modes: the
- * series' truncation, sum over odd j > 20 of 1/j^4, is below 1e-5 of it). */
+ * deflection of its axle loads, the influence-line sum (50 modes: the
+ * series' truncation, sum over odd j > 50 of 1/j^4, is about 1e-6 of it
+ * at the most, less away from midspan: the issue asks for 1e-6). */
 static void test_stopped_truck(void)
 {
 	vbix_params p;
 	vbix_params_default(&p);
 	p.vehicle_model = VBIX_VEHICLE_TRUCK2;
 	p.tmd_count = 0;
-	p.modes = 20;
+	p.modes = 50;
 	for (int k = 0; k < VBIX_MAX_CRACKS; k++)
 		p.crack[k].depth = 0.0;
 	p.v0 = 10.0;
@@ -485,7 +486,7 @@ static void test_stopped_truck(void)
 		double got = at(&h, h.nrows - 1, "bridge_disp");
 		printf("stopped truck: deflection %.9g m, influence lines %.9g m (%.2e relative)\n", got, want,
 		       fabs(got - want) / want);
-		CHECK_CLOSE(got, want, 1e-5, 0, "stopped truck: deflection %.8g m vs the influence lines %.8g m", got,
+		CHECK_CLOSE(got, want, 1e-6, 0, "stopped truck: deflection %.8g m vs the influence lines %.8g m", got,
 			    want);
 		CHECK(res.liftoff_axle == 0 && res.naxles == 2, "no lift-off, two axles");
 		for (int ax = 0; ax < 2; ax++) {
