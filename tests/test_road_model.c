@@ -4,7 +4,8 @@
  * FFT written here, not road.c's) averaged over seeds, per octave, against
  * Gd(n) = Gd(n0) (n/n0)^-2 integrated by hand; the RMS of classes A-E
  * against the figures of MODEL.md §9 (4, 8, 16, 32, 64 mm over 0.01-4
- * cycles/m); road.file errors with their line numbers; registry ranges. */
+ * cycles/m); road.file errors with their line numbers; registry ranges;
+ * roughness 0 against the smooth road, bit for bit. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -315,8 +316,71 @@ static void test_registry(void)
 	vbix_model_free(m);
 }
 
+/* Whether the doubles a[0..n) and b[0..n) are the same bits. */
+static int same_bits(const double *a, const double *b, size_t n)
+{
+	return memcmp(a, b, n * sizeof *a) == 0;
+}
+
+static int same_case(const vbix_case_result *a, const vbix_case_result *b)
+{
+	return same_bits(a->passage.v, b->passage.v, VBIX_NPEAK) && same_bits(a->free.v, b->free.v, VBIX_NPEAK) &&
+	       same_bits(a->overall.v, b->overall.v, VBIX_NPEAK) && same_bits(a->peak_time, b->peak_time, VBIX_NPEAK) &&
+	       same_bits(&a->min_contact_force, &b->min_contact_force, 1) &&
+	       same_bits(a->max_stroke, b->max_stroke, VBIX_MAX_TMDS) &&
+	       same_bits(a->axle_min_force, b->axle_min_force, VBIX_MAX_AXLES) &&
+	       same_bits(a->crack_moment, b->crack_moment, VBIX_MAX_CRACKS) &&
+	       same_bits(&a->static_moment, &b->static_moment, 1) && same_bits(&a->moment_daf, &b->moment_daf, 1) &&
+	       a->liftoff_axle == b->liftoff_axle;
+}
+
+/* Roughness 0 is the smooth road, bit for bit: road.gd = 0 over a class,
+ * with every other road.* parameter changed, gives the default case's
+ * peaks, control % and every history row (with and without the TMD) to the
+ * last bit; and a class C road does not (the comparison can fail). */
+static void test_zero_roughness(void)
+{
+	const char *zero[] = {"road.class=C", "road.gd=0", "road.seed=7", "road.patch=0.5", "road.n_max=2", NULL};
+	const char *rough[] = {"road.class=C", "road.seed=7", NULL};
+	const char *const *sets[] = {NULL, zero, rough};
+	vbix_run_result res[3];
+	vbix_history hn[3] = {{0}}, ht[3] = {{0}};
+	int ok = 1;
+	for (int c = 0; c < 3; c++) {
+		vbix_params p;
+		vbix_error err;
+		vbix_model *m = NULL;
+		vbix_params_default(&p);
+		for (const char *const *kv = sets[c]; kv && *kv; kv++) {
+			char key[64];
+			const char *eq = strchr(*kv, '=');
+			snprintf(key, sizeof key, "%.*s", (int)(eq - *kv), *kv);
+			ok &= CHECK(vbix_param_set(&p, key, eq + 1, &err) == VBIX_OK, "%s: %s", *kv, err.msg);
+		}
+		ok &= CHECK(vbix_model_new(&p, &m, &err) == VBIX_OK, "model %d: %s", c, err.msg);
+		ok &= m && CHECK(vbix_run(m, &res[c], &hn[c], &ht[c], &err) == VBIX_OK, "run %d: %s", c, err.msg);
+		vbix_model_free(m);
+	}
+	if (ok) {
+		int same = same_case(&res[0].no_tmd, &res[1].no_tmd) && same_case(&res[0].tmd, &res[1].tmd) &&
+			   same_bits(res[0].control_overall.v, res[1].control_overall.v, VBIX_NPEAK) &&
+			   same_bits(res[0].control_free.v, res[1].control_free.v, VBIX_NPEAK);
+		CHECK(same, "road.gd = 0: the smooth road's peaks and control %%, bit for bit");
+		for (int k = 0; k < 2; k++) {
+			const vbix_history *a = k ? &ht[0] : &hn[0], *b = k ? &ht[1] : &hn[1];
+			CHECK(a->nrows > 100 && a->nrows == b->nrows && a->ncols == b->ncols &&
+				      same_bits(a->data, b->data, a->nrows * (size_t)a->ncols),
+			      "road.gd = 0: the %s history, %zu rows, bit for bit", k ? "TMD" : "no-TMD", a->nrows);
+		}
+		CHECK(!same_case(&res[0].tmd, &res[2].tmd), "class C differs from the smooth road (the check can fail)");
+	}
+	for (int c = 0; c < 3; c++)
+		vbix_history_free(&hn[c]), vbix_history_free(&ht[c]);
+}
+
 int main(void)
 {
+	test_zero_roughness();
 	test_registry();
 	test_file_errors();
 	test_rms();
