@@ -335,31 +335,24 @@ static int same_case(const vbix_case_result *a, const vbix_case_result *b)
 }
 
 /* Roughness 0 is the smooth road, bit for bit: road.gd = 0 over a class,
- * with every other road.* parameter changed, gives the default case's
- * peaks, control % and every history row (with and without the TMD) to the
- * last bit; and a class C road does not (the comparison can fail). */
+ * with every other road.* parameter changed, gives the smooth case's peaks,
+ * control % and every history row (with and without the TMD) to the last
+ * bit, both built by model_with (two modes); a class C road does not (the
+ * comparison can fail). */
 static void test_zero_roughness(void)
 {
-	const char *zero[] = {"road.class=C", "road.gd=0", "road.seed=7", "road.patch=0.5", "road.n_max=2", NULL};
-	const char *rough[] = {"road.class=C", "road.seed=7", NULL};
-	const char *const *sets[] = {NULL, zero, rough};
 	vbix_run_result res[3];
 	vbix_history hn[3] = {{0}}, ht[3] = {{0}};
-	int ok = 1;
+	vbix_model *m[3];
+	vbix_error err;
+	int ok = CHECK(model_with(&m[0], &err, NULL) == VBIX_OK, "smooth: %s", err.msg);
+	ok &= CHECK(model_with(&m[1], &err, "road.class=C", "road.gd=0", "road.seed=7", "road.patch=0.5",
+			       "road.n_max=2", NULL) == VBIX_OK,
+		    "roughness 0: %s", err.msg);
+	ok &= CHECK(model_with(&m[2], &err, "road.class=C", "road.seed=7", NULL) == VBIX_OK, "class C: %s", err.msg);
 	for (int c = 0; c < 3; c++) {
-		vbix_params p;
-		vbix_error err;
-		vbix_model *m = NULL;
-		vbix_params_default(&p);
-		for (const char *const *kv = sets[c]; kv && *kv; kv++) {
-			char key[64];
-			const char *eq = strchr(*kv, '=');
-			snprintf(key, sizeof key, "%.*s", (int)(eq - *kv), *kv);
-			ok &= CHECK(vbix_param_set(&p, key, eq + 1, &err) == VBIX_OK, "%s: %s", *kv, err.msg);
-		}
-		ok &= CHECK(vbix_model_new(&p, &m, &err) == VBIX_OK, "model %d: %s", c, err.msg);
-		ok &= m && CHECK(vbix_run(m, &res[c], &hn[c], &ht[c], &err) == VBIX_OK, "run %d: %s", c, err.msg);
-		vbix_model_free(m);
+		ok &= m[c] && CHECK(vbix_run(m[c], &res[c], &hn[c], &ht[c], &err) == VBIX_OK, "run %d: %s", c, err.msg);
+		vbix_model_free(m[c]);
 	}
 	if (ok) {
 		int same = same_case(&res[0].no_tmd, &res[1].no_tmd) && same_case(&res[0].tmd, &res[1].tmd) &&

@@ -452,8 +452,8 @@ static double beam_static(double P, double a, double x, double L, double EI)
 /* A two-axle truck braking to a stop with both axles on the intact span,
  * then a long damped free phase: the beam comes to rest in the static
  * deflection of its axle loads, the influence-line sum (50 modes: the
- * series' truncation, sum over odd j > 50 of 1/j^4, is about 1e-6 of it
- * at the most, less away from midspan: the issue asks for 1e-6). */
+ * series' tail beyond mode 50 falls as 1/j^4 and leaves 1.5e-7 of it here,
+ * inside the 1e-6 the issue asks for; 20 modes left 4.8e-6). */
 static void test_stopped_truck(void)
 {
 	vbix_params p;
